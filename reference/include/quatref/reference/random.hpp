@@ -1,0 +1,72 @@
+// quatref reference — deterministic random inputs. SplitMix64 (Steele, Lea &
+// Flood 2014; the generator of java.util.SplittableRandom) with our own
+// integer-to-number mapping, so that a seed gives the same inputs on every
+// compiler and library (the <random> distributions are implementation-defined).
+#pragma once
+
+#include "types.hpp"
+
+#include <cstdint>
+
+namespace quatref::ref {
+
+class splitmix64 {
+public:
+    explicit splitmix64(std::uint64_t seed) : state_(seed) {}
+    std::uint64_t next() {
+        std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    /// Uniform integer in [0, n), n > 0, by rejection (no modulo bias).
+    std::uint64_t below(std::uint64_t n) {
+        const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
+        std::uint64_t r;
+        do r = next();
+        while (r >= limit);
+        return r % n;
+    }
+    std::uint64_t state() const { return state_; }
+
+private:
+    std::uint64_t state_;
+};
+
+/// Exact conversion of a 64-bit unsigned integer to T, in 32-bit halves so
+/// that T needs only an int constructor.
+template <class T>
+T from_u64(std::uint64_t u) {
+    const T hi = T(static_cast<int>(u >> 40)), mid = T(static_cast<int>((u >> 16) & 0xFFFFFF)),
+            lo = T(static_cast<int>(u & 0xFFFF));
+    return (hi * T(1 << 24) + mid) * T(1 << 16) + lo;
+}
+
+/// Uniform in [-1, 1) with `words` x 64 random bits: a dyadic rational, so it
+/// is exact in every binary backend with at least 64*words bits.
+template <class T>
+T uniform_signed(splitmix64& g, int words = 3) {
+    const T two64 = from_u64<T>(UINT64_MAX) + T(1);
+    T x(0), scale(1);
+    for (int i = 0; i < words; ++i) {
+        scale /= two64;
+        x += from_u64<T>(g.next()) * scale;
+    }
+    return T(2) * x - T(1);
+}
+
+template <class T>
+vec3<T> random_vec3(splitmix64& g, int words = 3) {
+    const T a = uniform_signed<T>(g, words), b = uniform_signed<T>(g, words), c = uniform_signed<T>(g, words);
+    return {a, b, c};
+}
+
+/// A quaternion with components uniform in [-1, 1) (not unit).
+template <class T>
+quat<T> random_quat(splitmix64& g, int words = 3) {
+    const T a = uniform_signed<T>(g, words), b = uniform_signed<T>(g, words), c = uniform_signed<T>(g, words),
+            d = uniform_signed<T>(g, words);
+    return {a, b, c, d};
+}
+
+}  // namespace quatref::ref
