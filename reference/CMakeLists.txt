@@ -13,7 +13,8 @@ target_compile_features(quatref_reference INTERFACE cxx_std_20)
 
 # The self-verification suite: compiled once, used by `quatref selftest` and
 # by the tests (heavy multiprecision templates live in this one library).
-add_library(quatref_reference_verify STATIC verify/self_check.cpp)
+add_library(quatref_reference_verify STATIC
+  verify/self_check.cpp verify/identity_checks.cpp verify/agreement_checks.cpp verify/exact_checks.cpp)
 add_library(quatref::reference_verify ALIAS quatref_reference_verify)
 target_include_directories(quatref_reference_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/verify)
 target_link_libraries(quatref_reference_verify PUBLIC quatref::reference PRIVATE quatref_warnings)

@@ -3,6 +3,7 @@
 
 #include "reference/algebra.hpp"
 #include "reference/conventions.hpp"
+#include "reference/davenport.hpp"
 #include "reference/error_quaternion.hpp"
 #include "reference/exp_log.hpp"
 #include "reference/kinematics.hpp"

@@ -1,0 +1,3 @@
+add_executable(quatref_cli quatref_main.cpp)
+set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)
+target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref_warnings)
