@@ -1,18 +1,32 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# quatref_add_test(<name> LABELS <label>... SOURCES <file>...)
+# quatref_add_test(<name> LABEL <label> SOURCES <file>... LIBS <target>...)
 # One executable per call; its GoogleTest cases are discovered by CTest and
-# labelled, so `ctest -L unit` (or property, vectors, ...) selects them.
+# labelled with the kind of test (unit, property, vectors, ...), so that
+# `ctest -L unit` selects them. (One label: gtest_discover_tests splits a
+# list-valued property into separate arguments.)
 function(quatref_add_test name)
-  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE GTest::gtest_main quatref_warnings ${ARG_LIBS})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-
-
-quatref_add_test(reference_self_check_test LABELS unit reference
+quatref_add_test(reference_self_check_test LABEL unit
   SOURCES reference_self_check_test.cpp LIBS quatref::reference_verify)
+quatref_add_test(reference_conventions_test LABEL unit
+  SOURCES reference_conventions_test.cpp LIBS quatref::reference)
+quatref_add_test(reference_strict_scalar_test LABEL unit
+  SOURCES reference_strict_scalar_test.cpp LIBS quatref::reference)
+
+# The command line itself: the report passes, and bad usage is a clean error.
+add_test(NAME cli.selftest_passes COMMAND quatref_cli selftest --cases 50)
+# Exit status 2 exactly (not a crash, not 1 = "a check failed").
+add_test(NAME cli.unknown_command_is_usage_error
+  COMMAND sh -c "\"$0\" frobnicate; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
+add_test(NAME cli.bad_option_is_usage_error
+  COMMAND sh -c "\"$0\" selftest --cases; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
+set_tests_properties(cli.selftest_passes cli.unknown_command_is_usage_error cli.bad_option_is_usage_error
+  PROPERTIES LABELS cli)

@@ -87,7 +87,7 @@ axis_angle<T> to_axis_angle(const quat<T>& q) {
     const T vlen = length(v);
     if (vlen == T(0)) return {{T(1), T(0), T(0)}, T(0)};
     using std::atan2;
-    return {T(1) / vlen * v, T(2) * atan2(vlen, c.w)};
+    return {{v.x / vlen, v.y / vlen, v.z / vlen}, T(2) * atan2(vlen, c.w)};
 }
 
 // ---- eqs. 12, 13, 15: composition ------------------------------------------

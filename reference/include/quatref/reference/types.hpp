@@ -4,7 +4,10 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <cstddef>
+#include <ios>
+#include <ostream>
 
 namespace quatref::ref {
 
@@ -55,6 +58,42 @@ const T& component(const quat<T>& q, std::size_t i) {
 template <class T>
 T& component(quat<T>& q, std::size_t i) {
     return const_cast<T&>(component(static_cast<const quat<T>&>(q), i));
+}
+
+/// Printing (for test failure messages): every component in scientific
+/// notation with the stream's precision, or all significant digits when the
+/// stream's precision is the default 6.
+namespace detail {
+template <class T>
+void put_scalar(std::ostream& os, const T& x) {
+    const auto old = os.precision();
+    if (old == 6) os.precision(std::numeric_limits<T>::max_digits10 ? std::numeric_limits<T>::max_digits10 : 40);
+    os << x;
+    os.precision(old);
+}
+}  // namespace detail
+
+template <class T>
+std::ostream& operator<<(std::ostream& os, const vec3<T>& v) {
+    os << '(';
+    detail::put_scalar(os, v.x), os << ", ", detail::put_scalar(os, v.y), os << ", ", detail::put_scalar(os, v.z);
+    return os << ')';
+}
+template <class T>
+std::ostream& operator<<(std::ostream& os, const quat<T>& q) {
+    os << "[w=";
+    detail::put_scalar(os, q.w), os << ", x=", detail::put_scalar(os, q.x), os << ", y=", detail::put_scalar(os, q.y),
+        os << ", z=", detail::put_scalar(os, q.z);
+    return os << ']';
+}
+template <class T>
+std::ostream& operator<<(std::ostream& os, const mat3<T>& m) {
+    os << '[';
+    for (int i = 0; i < 3; ++i) {
+        os << (i ? "; " : "");
+        for (int j = 0; j < 3; ++j) os << (j ? ", " : ""), detail::put_scalar(os, m.m[i][j]);
+    }
+    return os << ']';
 }
 
 }  // namespace quatref::ref

@@ -1,0 +1,241 @@
+// Every relation between conventions claimed in reference/CONVENTIONS.md,
+// each test named after the section it checks. Exact rational arithmetic
+// wherever the relation is polynomial; otherwise MPFR with a derived bound.
+#include <quatref/reference.hpp>
+#include <quatref/reference/random.hpp>
+#include <quatref/reference/strict_scalar.hpp>
+
+#include "test_seed.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace quatref::ref;
+using Q = exact_rational;
+using M = mpfr_real;
+
+const M u = std::numeric_limits<M>::epsilon() / 2;
+
+Q small_int(splitmix64& g, int n) { return Q(static_cast<int>(g.below(2 * n + 1)) - n); }
+
+/// Rational unit quaternion p.p/|p|^2 from an integer p != 0.
+quat<Q> rational_unit(splitmix64& g) {
+    quat<Q> p;
+    do p = {small_int(g, 9), small_int(g, 9), small_int(g, 9), small_int(g, 9)};
+    while (p == quat<Q>{});
+    return scale(Q(1) / squared_norm(p), hamilton(p, p));
+}
+
+template <class T>
+T max_abs_diff(const vec3<T>& a, const vec3<T>& b) {
+    auto ab = [](const T& x) { return x < T(0) ? -x : x; };
+    return std::max({ab(a.x - b.x), ab(a.y - b.y), ab(a.z - b.z)});
+}
+
+constexpr int cases = 200;
+
+// CONVENTIONS.md §2: a (x) b = b (.) a.
+TEST(Conventions, ShusterProductIsReversedHamiltonProduct) {
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> a = random_quat<Q>(g, 1), b = random_quat<Q>(g, 1);
+        ASSERT_EQ(shuster(a, b), hamilton(b, a));
+        ASSERT_EQ(hamilton(a, b), shuster(b, a));
+    }
+}
+
+// §2: the products differ exactly by twice the cross product; they agree iff va x vb = 0.
+TEST(Conventions, ProductsDifferByTwiceTheCrossProduct) {
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> a = random_quat<Q>(g, 1), b = random_quat<Q>(g, 1);
+        const vec3<Q> d = subtract(hamilton(a, b), shuster(a, b)).vec();
+        ASSERT_EQ(d, Q(2) * cross(a.vec(), b.vec()));
+        ASSERT_EQ(subtract(hamilton(a, b), shuster(a, b)).w, Q(0));
+    }
+    const quat<Q> a{Q(1), Q(2), Q(4), Q(6)}, b{Q(3), Q(1), Q(2), Q(3)};  // va parallel to vb
+    EXPECT_EQ(hamilton(a, b), shuster(a, b));
+    EXPECT_EQ(hamilton(a, b), hamilton(b, a));
+}
+
+// §3: active matrix = sandwich; §4: passive = transpose = matrix of the conjugate.
+TEST(Conventions, ActiveMatrixIsSandwichAndPassiveIsItsTranspose) {
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> q = rational_unit(g);
+        const vec3<Q> v = random_vec3<Q>(g, 1);
+        const mat3<Q> R = active_matrix(q), A = passive_matrix(q);
+        ASSERT_EQ(R * v, hamilton(hamilton(q, quat<Q>::pure(v)), conjugate(q)).vec());
+        ASSERT_EQ(A, transpose(R));
+        ASSERT_EQ(A, active_matrix(conjugate(q)));
+        ASSERT_EQ(A * v, rotate_passive(q, v));
+        ASSERT_EQ(A * v, hamilton(hamilton(conjugate(q), quat<Q>::pure(v)), q).vec());
+        // §5: with Shuster's product the same sandwich q (x) v (x) q* is the passive rotation.
+        ASSERT_EQ(A * v, shuster(shuster(q, quat<Q>::pure(v)), conjugate(q)).vec());
+        // ... and the active one is q* (x) v (x) q.
+        ASSERT_EQ(R * v, shuster(shuster(conjugate(q), quat<Q>::pure(v)), q).vec());
+    }
+}
+
+// §3: q = [cos(psi/2), sin(psi/2) n] rotates by +psi about n, right-handed:
+// a quarter turn about z takes x to y (active) and x to -y (passive).
+TEST(Conventions, AxisAngleIsRightHandedActive) {
+    const quat<M> q = from_axis_angle(vec3<M>{M(0), M(0), M(1)}, pi<M>() / M(2));
+    const vec3<M> x{M(1), M(0), M(0)};
+    // cos/sin of pi/4 and the two products carry < 16 u each (VERIFICATION.md).
+    EXPECT_LT(max_abs_diff(rotate(q, x), vec3<M>{M(0), M(1), M(0)}), M(16) * u);
+    EXPECT_LT(max_abs_diff(rotate_passive(q, x), vec3<M>{M(0), M(-1), M(0)}), M(16) * u);
+    EXPECT_LT(max_abs_diff(active_matrix(q) * x, vec3<M>{M(0), M(1), M(0)}), M(16) * u);
+}
+
+// §6: composition "first p, then q" in each of the four product/sense pairs.
+TEST(Conventions, CompositionTableForAllFourConventions) {
+    splitmix64 g(quatref::test::test_seed());
+    const convention all[4] = {
+        {product_rule::hamilton, storage_order::scalar_first, rotation_sense::active},
+        {product_rule::hamilton, storage_order::scalar_first, rotation_sense::passive},
+        {product_rule::shuster, storage_order::scalar_first, rotation_sense::active},
+        {product_rule::shuster, storage_order::scalar_first, rotation_sense::passive},
+    };
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> q = rational_unit(g), p = rational_unit(g);
+        const vec3<Q> v = random_vec3<Q>(g, 1);
+        for (const convention& c : all) {
+            const quat<Q> qp = compose(c, q, p);
+            ASSERT_EQ(matrix(c.sense, qp), matrix(c.sense, q) * matrix(c.sense, p));
+            ASSERT_EQ(rotate(c.sense, qp, v), rotate(c.sense, q, rotate(c.sense, p, v)));
+        }
+    }
+    // In the two "natural" conventions composition is the plain product in order.
+    const quat<Q> q{Q(1), Q(2), Q(3), Q(4)}, p{Q(2), Q(-1), Q(0), Q(5)};
+    EXPECT_EQ(compose(hamilton_convention, q, p), hamilton(q, p));
+    EXPECT_EQ(compose(jpl_convention, q, p), shuster(q, p));
+}
+
+// §1: scalar-last storage is a permutation, nothing else.
+TEST(Conventions, ScalarLastStorageIsAPermutation) {
+    const quat<Q> q{Q(1), Q(2), Q(3), Q(4)};
+    const std::array<Q, 4> last = to_storage(storage_order::scalar_last, q);
+    EXPECT_EQ(last, (std::array<Q, 4>{Q(2), Q(3), Q(4), Q(1)}));
+    EXPECT_EQ(from_storage(storage_order::scalar_last, last), q);
+    EXPECT_EQ(from_storage(storage_order::scalar_first, to_storage(storage_order::scalar_first, q)), q);
+}
+
+// §7: the double cover and the canonical representative.
+TEST(Conventions, CanonicalSignRule) {
+    EXPECT_EQ(canonical(quat<Q>{Q(-1), Q(2), Q(3), Q(4)}), (quat<Q>{Q(1), Q(-2), Q(-3), Q(-4)}));
+    EXPECT_EQ(canonical(quat<Q>{Q(0), Q(-2), Q(3), Q(4)}), (quat<Q>{Q(0), Q(2), Q(-3), Q(-4)}));
+    EXPECT_EQ(canonical(quat<Q>{Q(0), Q(0), Q(0), Q(-4)}), (quat<Q>{Q(0), Q(0), Q(0), Q(4)}));
+    EXPECT_EQ(canonical(quat<Q>{Q(2), Q(-1), Q(0), Q(0)}), (quat<Q>{Q(2), Q(-1), Q(0), Q(0)}));
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> q = rational_unit(g);
+        ASSERT_EQ(canonical(q), canonical(negate(q)));
+        ASSERT_EQ(active_matrix(q), active_matrix(negate(q)));
+        ASSERT_TRUE(same_rotation(q, negate(q)));
+        ASSERT_TRUE(same_rotation(q, scale(Q(3), q)));
+    }
+}
+
+// §7: angle range [0, pi], axis (1,0,0) at angle 0, canonical axis at pi.
+TEST(Conventions, AxisAngleRangeAndDegenerateAxes) {
+    const axis_angle<M> zero = to_axis_angle(quat<M>::identity());
+    EXPECT_EQ(zero.angle, M(0));
+    EXPECT_EQ(zero.axis, (vec3<M>{M(1), M(0), M(0)}));
+    const axis_angle<M> neg = to_axis_angle(quat<M>{M(-1), M(0), M(0), M(0)});  // -1 is the identity too
+    EXPECT_EQ(neg.angle, M(0));
+    const axis_angle<M> half = to_axis_angle(quat<M>{M(0), M(0), M(-3), M(4)});  // angle pi
+    EXPECT_EQ(half.angle, pi<M>());
+    EXPECT_EQ(half.axis, (vec3<M>{M(0), M(3) / M(5), M(-4) / M(5)}));
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<M> q = random_quat<M>(g);
+        const axis_angle<M> aa = to_axis_angle(q);
+        ASSERT_GE(aa.angle, M(0));
+        ASSERT_LE(aa.angle, pi<M>());
+        ASSERT_EQ(to_axis_angle(negate(q)).angle, aa.angle);
+    }
+}
+
+// §8: the error quaternion in the Hamilton convention, and its meaning.
+TEST(Conventions, ErrorQuaternionIsInverseDesiredTimesCurrent) {
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> q = rational_unit(g), qd = rational_unit(g);
+        const quat<Q> dq = error_quaternion(q, qd);
+        ASSERT_EQ(dq, hamilton(inverse(qd), q));
+        // q = qd (.) dq: the current attitude is the desired one followed (in the
+        // body frame) by dq; A(q) = A(dq) A(qd) in the attitude-matrix reading.
+        ASSERT_EQ(hamilton(qd, dq), q);
+        ASSERT_EQ(passive_matrix(q), passive_matrix(dq) * passive_matrix(qd));
+    }
+}
+
+// §9: kinematics with body rates, in both product notations.
+TEST(Conventions, KinematicsIsHalfQTimesBodyRate) {
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> q = random_quat<Q>(g, 1);
+        const vec3<Q> w = random_vec3<Q>(g, 1);
+        const quat<Q> expect = scale(Q(1) / Q(2), hamilton(q, quat<Q>::pure(w)));
+        ASSERT_EQ(derivative_eq24(q, w), expect);
+        ASSERT_EQ(derivative_eq25(q, w), expect);
+        ASSERT_EQ(scale(Q(1) / Q(2), shuster(quat<Q>::pure(w), q)), expect);
+        ASSERT_EQ(omega_matrix(w), right_matrix(quat<Q>::pure(w)));
+        ASSERT_EQ(xi_matrix(q), left_matrix(q));
+    }
+}
+
+// §9: q(t) = q0 (.) exp([0, w t / 2]) solves q' = 1/2 q (.) [0, w]: central
+// difference of the closed form at t = 0 against eq. 25. With h = 2^-70 the
+// truncation error is |q'''| h^2 / 6 <= (|w|/2)^3 |q| h^2 / 6 < 1e-42 and the
+// rounding error 2 * 16 u |q| / (2h) < 1e-38 (16 u per evaluation,
+// VERIFICATION.md); the bound 1e-36 covers both with margin.
+TEST(Conventions, ClosedFormSolvesTheKinematics) {
+    splitmix64 g(quatref::test::test_seed());
+    const M h = M(1) / pow(M(2), 70);
+    for (int k = 0; k < 50; ++k) {
+        const quat<M> q = random_quat<M>(g);
+        const vec3<M> w = random_vec3<M>(g);
+        const quat<M> plus = hamilton(q, from_rotation_vector(h * w));
+        const quat<M> minus = hamilton(q, from_rotation_vector(M(-1) * h * w));
+        const quat<M> fd = scale(M(1) / (M(2) * h), subtract(plus, minus));
+        const quat<M> d = derivative_eq25(q, w);
+        for (std::size_t i = 0; i < 4; ++i)
+            ASSERT_LT(abs(component(fd, i) - component(d, i)), M("1e-36")) << "component " << i;
+    }
+}
+
+// §10: the transition matrix is right multiplication by exp([0, w dt / 2]).
+// Entry error: c and psi each within 16 u of the exact values (VERIFICATION.md,
+// kinematics rows), the same for exp's components; bound 32 u.
+TEST(Conventions, TransitionMatrixIsRightMultiplicationByTheStepRotation) {
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const vec3<M> w = random_vec3<M>(g);
+        const M dt = uniform_signed<M>(g) + M(1);
+        const mat4<M> T1 = transition_matrix(w, dt), T2 = right_matrix(from_rotation_vector(dt * w));
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) ASSERT_LT(abs(T1.m[i][j] - T2.m[i][j]), M(32) * u);
+    }
+    EXPECT_EQ(transition_matrix(vec3<M>{}, M(5)), right_matrix(quat<M>::identity()));  // zero-rate limit
+}
+
+// §11: Davenport's K: q^T K(M) q = tr(R(q)^T M) for unit q and any M.
+TEST(Conventions, DavenportMatrixIsTheTraceQuadraticForm) {
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> q = rational_unit(g);
+        mat3<Q> Mx;
+        for (auto& r : Mx.m)
+            for (auto& e : r) e = uniform_signed<Q>(g, 1);
+        const mat4<Q> K = davenport_matrix(Mx);
+        Q form(0);
+        for (std::size_t i = 0; i < 4; ++i)
+            for (std::size_t j = 0; j < 4; ++j) form += component(q, i) * K.m[i][j] * component(q, j);
+        ASSERT_EQ(form, trace(transpose(active_matrix(q)) * Mx));
+    }
+}
+
+}  // namespace
