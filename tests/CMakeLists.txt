@@ -18,6 +18,12 @@ quatref_add_test(reference_self_check_test LABEL unit
   SOURCES reference_self_check_test.cpp LIBS quatref::reference_verify)
 quatref_add_test(reference_conventions_test LABEL unit
   SOURCES reference_conventions_test.cpp LIBS quatref::reference)
+quatref_add_test(reference_exact_test LABEL unit
+  SOURCES reference_exact_test.cpp LIBS quatref::reference)
+quatref_add_test(reference_errors_test LABEL unit
+  SOURCES reference_errors_test.cpp LIBS quatref::reference)
+quatref_add_test(reference_errata_test LABEL unit
+  SOURCES reference_errata_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_strict_scalar_test LABEL unit
   SOURCES reference_strict_scalar_test.cpp LIBS quatref::reference)
 

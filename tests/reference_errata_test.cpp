@@ -35,20 +35,9 @@
 #include <ostream>
 #include <utility>
 
-// GoogleTest printers for the value types (found by argument-dependent lookup).
+// GoogleTest printer for mat4 (found by argument-dependent lookup); vec3,
+// quat and mat3 have operator<< in types.hpp.
 namespace quatref::ref {
-template <class T>
-void PrintTo(const vec3<T>& v, std::ostream* os) {
-    *os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-}
-template <class T>
-void PrintTo(const quat<T>& q, std::ostream* os) {
-    *os << "[" << q.w << "; " << q.x << ", " << q.y << ", " << q.z << "]";
-}
-template <class T>
-void PrintTo(const mat3<T>& a, std::ostream* os) {
-    for (const auto& row : a.m) *os << "[" << row[0] << ", " << row[1] << ", " << row[2] << "]";
-}
 template <class T>
 void PrintTo(const mat4<T>& a, std::ostream* os) {
     for (const auto& row : a.m) *os << "[" << row[0] << ", " << row[1] << ", " << row[2] << ", " << row[3] << "]";
@@ -941,6 +930,28 @@ TEST(DocumentCorrect, Sec35ShepperdPivotIsAtLeastOne) {
         for (const Q& x : d)
             if (x > biggest) biggest = x;
         EXPECT_GE(biggest, Q(1));
+    }
+}
+
+TEST(DocumentCorrect, Sec35ShepperdIsUnitOnlyForAnOrthogonalInput) {
+    // "Shepperd's algorithm produces precisely normalized unit quaternion only
+    // for precisely orthogonal Q": an off-diagonal perturbation keeps the pivot
+    // 4 q0^2 = 1 + tr Q a perfect square (so the method runs exactly) and makes
+    // the result non-unit.
+    splitmix64 g(quatref::test::test_seed());
+    for (int t = 0; t < kTrials; ++t) {
+        quat<Q> q = rational_unit_quat(g);
+        if (abs_value(q.w) < abs_value(q.x)) std::swap(q.w, q.x);
+        if (abs_value(q.w) < abs_value(q.y)) std::swap(q.w, q.y);
+        if (abs_value(q.w) < abs_value(q.z)) std::swap(q.w, q.z);  // pivot on q0
+        const mat3<Q> A = eq19_corrected(q);
+        mat3<Q> B = A;
+        B.m[0][1] += Q(1) / Q(7);
+        const doc_shepperd_result on_a = shepperd_doc(A, false), on_b = shepperd_doc(B, false);
+        ASSERT_EQ(on_b.branch, 0);
+        EXPECT_EQ(sum_of_squares(on_a.q), Q(1));
+        EXPECT_NE(sum_of_squares(on_b.q), Q(1));
+        EXPECT_NE(transpose(B) * B, identity3<Q>());
     }
 }
 

@@ -69,30 +69,8 @@ bool contains_any(const std::string& s, const std::vector<std::string>& words) {
     return false;
 }
 
-/// The operations whose message may name the inner step that detected the
-/// problem instead of the operation called: the reference validates at the
-/// point of use, so slerp reports through normalize (zero or non-finite
-/// quaternion) or power (non-finite t), quaternion_from_*_matrix through
-/// nearest_rotation, propagate's (w, dt) through transition_matrix,
-/// rotate_passive through inverse (q) or rotate (the vector), error_quaternion's
-/// desired attitude through inverse, and shepperd_* as "shepperd".
-/// Every other operation must name itself. To require that composite
-/// operations name themselves too, empty the `also` lists here.
-std::vector<std::string> accepted_names(const std::string& op) {
-    std::vector<std::string> names = {op};
-    std::vector<std::string> also;
-    if (op == "slerp") also = {"normalize", "power"};
-    if (op == "quaternion_from_active_matrix" || op == "quaternion_from_passive_matrix") also = {"nearest_rotation"};
-    if (op == "propagate") also = {"transition_matrix"};
-    if (op == "shepperd_active" || op == "shepperd_passive") also = {"shepperd"};
-    if (op == "rotate_passive") also = {"inverse", "rotate"};
-    if (op == "error_quaternion") also = {"inverse"};
-    names.insert(names.end(), also.begin(), also.end());
-    return names;
-}
-
 /// Calls f, which must throw invalid_input of kind k whose message starts
-/// with "<name>:" for one of the accepted names of op and says what is wrong.
+/// with "<op>:" and says what is wrong.
 void expect_invalid(const std::function<void()>& f, kind k, const std::string& op, const std::string& input) {
     SCOPED_TRACE(op + " on " + input);
     try {
@@ -104,8 +82,10 @@ void expect_invalid(const std::function<void()>& f, kind k, const std::string& o
         EXPECT_EQ(e.which(), k) << "got invalid_input::" << kind_name(e.which()) << ", expected "
                                 << kind_name(k) << "; what(): " << what;
         bool named = false;
-        for (const auto& n : accepted_names(op))
-            if (what.rfind(n + ":", 0) == 0) named = true;
+        // Composite operations name themselves first and then the inner step
+        // ("slerp: normalize: zero quaternion"), so every message starts with
+        // the operation the caller called.
+        if (what.rfind(op + ":", 0) == 0) named = true;
         EXPECT_TRUE(named) << "message does not name the operation " << op << ": " << what;
         EXPECT_TRUE(contains_any(what, kind_words(k))) << "message does not say what is wrong: " << what;
     } catch (const std::exception& e) {

@@ -82,7 +82,16 @@ int selftest(int argc, char** argv) {
                         100 * worst_frac);
         }
     }
-    std::printf("\n%zu checks: %zu passed, %d failed\n", rows.size(), rows.size() - failed, failed);
+    int ops = 0;
+    double min_digits = 1e9, max_ulps = 0;
+    for (const auto& c : rows) {
+        if (c.unit == "digits") ++ops, min_digits = std::min(min_digits, c.worst);
+        if (c.unit == "ulp") max_ulps = std::max(max_ulps, c.worst);
+    }
+    std::printf("\nbackends agree on all %d operations to at least %.1f digits (floor 50); "
+                "cpp_bin_float's elementary functions within %.1f ulps of MPFR\n",
+                ops, min_digits, max_ulps);
+    std::printf("%zu checks: %zu passed, %d failed\n", rows.size(), rows.size() - failed, failed);
     return failed == 0 ? 0 : 1;
 }
 

@@ -78,7 +78,8 @@ quat<T> dominant_eigenvector(mat4<T> a) {
 /// Quaternion (canonical sign, unit) of the rotation nearest to the active matrix M.
 template <class T>
 quat<T> davenport_quaternion(const mat3<T>& M) {
-    return canonical(normalize(dominant_eigenvector(davenport_matrix(M))));
+    return detail::named("davenport_quaternion",
+                         [&] { return canonical(normalize(dominant_eigenvector(davenport_matrix(M)))); });
 }
 
 }  // namespace quatref::ref

@@ -14,7 +14,7 @@ namespace quatref::ref {
 template <class T>
 quat<T> error_quaternion(const quat<T>& q, const quat<T>& q_desired) {
     detail::require_finite(q, "error_quaternion");
-    return shuster(q, inverse(q_desired));
+    return detail::named("error_quaternion", [&] { return shuster(q, inverse(q_desired)); });
 }
 
 }  // namespace quatref::ref

@@ -51,7 +51,7 @@ quat<T> from_rotation_vector(const vec3<T>& r) {
 /// right; the one from the canonical sign (rotation.hpp) is returned.
 template <class T>
 vec3<T> to_rotation_vector(const quat<T>& q) {
-    return T(2) * log(canonical(normalize(q))).vec();
+    return detail::named("to_rotation_vector", [&] { return T(2) * log(canonical(normalize(q))).vec(); });
 }
 
 /// The angle in [0, pi] of the rotation taking p to q: 2 atan2(|v|, |w|) of
@@ -69,7 +69,7 @@ T angle_between(const quat<T>& p, const quat<T>& q) {
 template <class T>
 quat<T> power(const quat<T>& q, const T& t) {
     detail::require_finite(t, "power");
-    return exp(scale(t, log(q)));
+    return detail::named("power", [&] { return exp(scale(t, log(q))); });
 }
 
 /// Spherical linear interpolation along the shorter arc:
@@ -79,10 +79,12 @@ quat<T> power(const quat<T>& q, const T& t) {
 /// (either answer is acceptable there).
 template <class T>
 quat<T> slerp(const quat<T>& q0, const quat<T>& q1, const T& t) {
-    const quat<T> a = normalize(q0);
-    quat<T> b = normalize(q1);
-    if (dot4(a, b) < T(0)) b = negate(b);
-    return hamilton(a, power(hamilton(conjugate(a), b), t));
+    return detail::named("slerp", [&] {
+        const quat<T> a = normalize(q0);
+        quat<T> b = normalize(q1);
+        if (dot4(a, b) < T(0)) b = negate(b);
+        return hamilton(a, power(hamilton(conjugate(a), b), t));
+    });
 }
 
 }  // namespace quatref::ref

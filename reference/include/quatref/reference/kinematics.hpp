@@ -72,7 +72,7 @@ mat4<T> transition_matrix(const vec3<T>& w, const T& dt) {
 template <class T>
 quat<T> propagate(const quat<T>& q, const vec3<T>& w, const T& dt) {
     detail::require_finite(q, "propagate");
-    return transition_matrix(w, dt) * q;
+    return detail::named("propagate", [&] { return transition_matrix(w, dt) * q; });
 }
 
 }  // namespace quatref::ref

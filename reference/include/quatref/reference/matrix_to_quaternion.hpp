@@ -24,7 +24,7 @@ struct shepperd_result {
 template <class T>
 shepperd_result<T> shepperd_passive(const mat3<T>& A) {
     if (!all_finite(A))
-        throw invalid_input(invalid_input::kind::non_finite, "shepperd: matrix has a NaN or infinite entry");
+        throw invalid_input(invalid_input::kind::non_finite, "shepperd_passive: matrix has a NaN or infinite entry");
     const auto& Q = A.m;  // Q[r-1][c-1] is the document's Q_rc
     const T tr = trace(A);
     const T d[4] = {T(1) + tr,                           // 4 q0^2, eq. 21
@@ -56,7 +56,7 @@ shepperd_result<T> shepperd_passive(const mat3<T>& A) {
 /// Shepperd's method for the active matrix R = active_matrix(q) = A^T.
 template <class T>
 shepperd_result<T> shepperd_active(const mat3<T>& R) {
-    return shepperd_passive(transpose(R));
+    return detail::named("shepperd_active", [&] { return shepperd_passive(transpose(R)); });
 }
 
 /// True when M^T M = I and det M = +1 exactly (no tolerance).
@@ -104,13 +104,15 @@ mat3<T> nearest_rotation(const mat3<T>& M) {
 /// normalised. For an exactly orthogonal M this is Shepperd alone.
 template <class T>
 quat<T> quaternion_from_active_matrix(const mat3<T>& M) {
-    return canonical(normalize(shepperd_active(nearest_rotation(M)).q));
+    return detail::named("quaternion_from_active_matrix",
+                         [&] { return canonical(normalize(shepperd_active(nearest_rotation(M)).q)); });
 }
 
 /// As quaternion_from_active_matrix, for the passive matrix A = M.
 template <class T>
 quat<T> quaternion_from_passive_matrix(const mat3<T>& A) {
-    return quaternion_from_active_matrix(transpose(A));
+    return detail::named("quaternion_from_passive_matrix",
+                         [&] { return canonical(normalize(shepperd_active(nearest_rotation(transpose(A))).q)); });
 }
 
 }  // namespace quatref::ref

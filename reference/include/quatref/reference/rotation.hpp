@@ -135,7 +135,7 @@ vec3<T> sandwich(const quat<T>& q, const vec3<T>& a) {
 /// q, q^-1 (.) [0, a] (.) q = A(q) a with A the attitude matrix of eq. 19.
 template <class T>
 vec3<T> rotate_passive(const quat<T>& q, const vec3<T>& a) {
-    return rotate(inverse(q), a);
+    return detail::named("rotate_passive", [&] { return rotate(inverse(q), a); });
 }
 
 // ---- eqs. 19, 20: rotation matrices ------------------------------------------

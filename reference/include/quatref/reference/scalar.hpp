@@ -58,6 +58,18 @@ private:
 
 namespace detail {
 
+/// Runs f; an invalid_input it throws is rethrown with `op: ` in front, so
+/// that a composite operation's error names the operation the caller called
+/// ("slerp: normalize: zero quaternion").
+template <class F>
+auto named(const char* op, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const invalid_input& e) {
+        throw invalid_input(e.which(), std::string(op) + ": " + e.what());
+    }
+}
+
 template <class T>
 bool is_finite(const T& x) {
     using std::isfinite;
