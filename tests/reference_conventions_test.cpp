@@ -17,15 +17,7 @@ using M = mpfr_real;
 
 const M u = std::numeric_limits<M>::epsilon() / 2;
 
-Q small_int(splitmix64& g, int n) { return Q(static_cast<int>(g.below(2 * n + 1)) - n); }
-
-/// Rational unit quaternion p.p/|p|^2 from an integer p != 0.
-quat<Q> rational_unit(splitmix64& g) {
-    quat<Q> p;
-    do p = {small_int(g, 9), small_int(g, 9), small_int(g, 9), small_int(g, 9)};
-    while (p == quat<Q>{});
-    return scale(Q(1) / squared_norm(p), hamilton(p, p));
-}
+quat<Q> rational_unit(splitmix64& g) { return random_rational_unit<Q>(g, 9); }
 
 template <class T>
 T max_abs_diff(const vec3<T>& a, const vec3<T>& b) {

@@ -129,7 +129,7 @@ std::vector<check> backend_agreement_checks(const options& opt) {
                     r.worst = std::max(r.worst, static_cast<double>(abs_(cmp_real(xm - xb)) / scale / eps));
                 }
             } else {
-                r.worst = std::min(r.worst, diff == 0 ? 80.0 : -static_cast<double>(log10(diff / mag)));
+                r.worst = std::min(r.worst, diff == 0 ? double(80) : -static_cast<double>(log10(diff / mag)));
             }
         }
     }

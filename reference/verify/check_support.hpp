@@ -50,13 +50,13 @@ public:
     template <class T>
     void add(const T& residual, const T& u_times_scale) {
         ++row_.cases;
-        const double r = residual == T(0) ? 0.0 : static_cast<double>(residual / u_times_scale);
+        const double r = residual == T(0) ? double(0) : static_cast<double>(residual / u_times_scale);
         if (!(r <= row_.worst)) row_.worst = std::isnan(r) ? INFINITY : std::max(row_.worst, r);
     }
     /// For exact checks: a case passes only with equality.
     void add_exact(bool equal) {
         ++row_.cases;
-        if (!equal) row_.worst = std::max(row_.worst, 1.0);
+        if (!equal) row_.worst = std::max(row_.worst, double(1));
     }
     check done() const { return row_; }
 

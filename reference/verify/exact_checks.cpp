@@ -27,21 +27,7 @@ constexpr unit_product eq2_table[4][4] = {
     {{1, 3}, {1, 2}, {-1, 1}, {-1, 0}},
 };
 
-/// A random integer in [-n, n].
-Q small_int(splitmix64& g, int n) { return Q(static_cast<int>(g.below(2 * n + 1)) - n); }
-
-quat<Q> random_int_quat(splitmix64& g, int n) {
-    quat<Q> q;
-    do q = {small_int(g, n), small_int(g, n), small_int(g, n), small_int(g, n)};
-    while (q == quat<Q>{});
-    return q;
-}
-
-/// A unit quaternion with rational components: p.p / |p|^2 (|p.p| = |p|^2).
-quat<Q> rational_unit(splitmix64& g) {
-    const quat<Q> p = random_int_quat(g, 30);
-    return scale(Q(1) / squared_norm(p), hamilton(p, p));
-}
+quat<Q> rational_unit(splitmix64& g) { return random_rational_unit<Q>(g, 30); }
 
 }  // namespace
 

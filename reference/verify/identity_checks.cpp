@@ -60,7 +60,7 @@ std::vector<check> identity_checks(const options& opt, const std::string& be) {
     worst_ratio passive_t = row("rotation", "A(q) (eq. 19) = R(q)^T", "19, 20", "u", 24);
     worst_ratio orth = row("rotation", "R(q)^T R(q) = I", "20", "u", 48);
     worst_ratio shuster_comp = row("rotation", "A(qxp) = A(q) A(p)", "6, 19", "u", 96);
-    worst_ratio cover = row("rotation", "R(-q) = R(q) (bitwise)", "3.4", "u", 0);
+    worst_ratio cover = row("rotation", "R(-q) = R(q) (bitwise)", "sec.3.4", "u", 0);
     worst_ratio axis_rt = row("rotation", "axis-angle -> q -> axis-angle", "14", "u", 32);
     worst_ratio rodrigues = row("rotation", "Rodrigues (13) = product (15)", "12, 13, 15", "u", 48);
     worst_ratio shepperd = row("matrix", "Shepperd(R(q)) = +-q", "19-22", "u", 256);

@@ -4,7 +4,7 @@
 // compiler and library (the <random> distributions are implementation-defined).
 #pragma once
 
-#include "types.hpp"
+#include "algebra.hpp"
 
 #include <cstdint>
 
@@ -67,6 +67,23 @@ quat<T> random_quat(splitmix64& g, int words = 3) {
     const T a = uniform_signed<T>(g, words), b = uniform_signed<T>(g, words), c = uniform_signed<T>(g, words),
             d = uniform_signed<T>(g, words);
     return {a, b, c, d};
+}
+
+/// A uniform random integer in [-n, n], as T.
+template <class T>
+T random_small_int(splitmix64& g, int n) {
+    return T(static_cast<int>(g.below(2 * static_cast<std::uint64_t>(n) + 1)) - n);
+}
+
+/// A unit quaternion with rational components: p (.) p / |p|^2 for a random
+/// non-zero integer quaternion p with components in [-n, n] (|p (.) p| = |p|^2).
+/// Exact in exact_rational; its matrix is then exactly orthogonal.
+template <class T>
+quat<T> random_rational_unit(splitmix64& g, int n) {
+    quat<T> p;
+    do p = {random_small_int<T>(g, n), random_small_int<T>(g, n), random_small_int<T>(g, n), random_small_int<T>(g, n)};
+    while (p.w == T(0) && p.x == T(0) && p.y == T(0) && p.z == T(0));
+    return scale(T(1) / squared_norm(p), hamilton(p, p));
 }
 
 }  // namespace quatref::ref
