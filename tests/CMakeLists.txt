@@ -24,6 +24,8 @@ quatref_add_test(reference_errors_test LABEL unit
   SOURCES reference_errors_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_errata_test LABEL unit
   SOURCES reference_errata_test.cpp LIBS quatref::reference)
+quatref_add_test(reference_rotation_test LABEL unit
+  SOURCES reference_rotation_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_strict_scalar_test LABEL unit
   SOURCES reference_strict_scalar_test.cpp LIBS quatref::reference)
 
