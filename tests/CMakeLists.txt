@@ -38,3 +38,13 @@ add_test(NAME cli.bad_option_is_usage_error
   COMMAND sh -c "\"$0\" selftest --cases; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
 set_tests_properties(cli.selftest_passes cli.unknown_command_is_usage_error cli.bad_option_is_usage_error
   PROPERTIES LABELS cli)
+
+quatref_add_test(vectors_numbers_test LABEL unit
+  SOURCES vectors_numbers_test.cpp LIBS quatref::vectors)
+quatref_add_test(subjects_test LABEL unit
+  SOURCES subjects_test.cpp LIBS quatref::subjects)
+
+# The committed vectors are byte-identical to what this build generates.
+add_test(NAME vectors.drift COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vectors_drift_test.sh
+  $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(vectors.drift PROPERTIES LABELS vectors)

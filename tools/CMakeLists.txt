@@ -1,3 +1,23 @@
-add_executable(quatref_cli quatref_main.cpp)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# The golden-vector machinery: catalogue, numbers, generator and checker.
+# -ffp-contract=off: the generator's few double computations must round the
+# same with every compiler (no fused multiply-add contraction), so that the
+# vectors are byte-identical on gcc and clang.
+add_library(quatref_vectors STATIC
+  vectors/catalogue.cpp vectors/numbers.cpp vectors/budgets.cpp
+  vectors/cases.cpp vectors/evaluate.cpp vectors/generate.cpp vectors/check.cpp)
+add_library(quatref::vectors ALIAS quatref_vectors)
+target_include_directories(quatref_vectors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vectors)
+target_compile_options(quatref_vectors PRIVATE -ffp-contract=off)
+target_link_libraries(quatref_vectors PUBLIC quatref::reference nlohmann_json::nlohmann_json PRIVATE quatref_warnings)
+
+add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp)
+add_library(quatref::subjects ALIAS quatref_subjects)
+target_include_directories(quatref_subjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/subjects)
+target_link_libraries(quatref_subjects PUBLIC quatref::vectors PRIVATE quatref_warnings)
+
+add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp)
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)
-target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref_warnings)
+target_compile_definitions(quatref_cli PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref_warnings)

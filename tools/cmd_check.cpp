@@ -1,0 +1,56 @@
+// `quatref check`: the conformance gate (vectors/README.md).
+#include "cli.hpp"
+
+#include <check.hpp>
+#include <numbers.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace quatref::cli {
+
+int cmd_check(int argc, char** argv) {
+    std::string impl, json_out, junit_out;
+    std::filesystem::path vectors = std::filesystem::path(QUATREF_SOURCE_DIR) / "vectors";
+    bool all_flags = false, quiet = false;
+    for (int i = 0; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--impl") impl = option_value(argc, argv, i);
+        else if (a == "--vectors") vectors = option_value(argc, argv, i);
+        else if (a == "--json") json_out = option_value(argc, argv, i);
+        else if (a == "--junit") junit_out = option_value(argc, argv, i);
+        else if (a == "--all-flags") all_flags = true;
+        else if (a == "--quiet") quiet = true;
+        else throw usage_error("unknown option " + a);
+    }
+    if (impl.empty()) throw usage_error("check needs --impl NAME (built-in subjects: reference-double, naive)");
+    std::unique_ptr<vec::subject> s;
+    try {
+        s = vec::make_builtin_subject(impl);
+    } catch (const std::invalid_argument& e) {
+        throw usage_error(e.what());
+    }
+    vec::check_report rep;
+    try {
+        rep = vec::run_check(*s, vec::vector_files(vectors));
+    } catch (const vec::vector_file_error& e) {
+        std::fprintf(stderr, "quatref check: bad vector file: %s\n", e.what());
+        return 2;
+    }
+    if (!quiet) std::fputs(vec::report_text(rep, all_flags).c_str(), stdout);
+    if (!json_out.empty()) vec::write_file_atomically(json_out, vec::report_json(rep));
+    if (!junit_out.empty()) vec::write_file_atomically(junit_out, vec::report_junit(rep));
+    if (rep.failed() > 0 && !quiet) {
+        std::printf("\nfirst failures:\n");
+        for (std::size_t i = 0; i < rep.failures.size() && i < 20; ++i) {
+            const auto& f = rep.failures[i];
+            std::printf("  %s %s: %s\n    input %s\n", std::filesystem::path(f.file).filename().c_str(), f.id.c_str(),
+                        f.what.c_str(), f.inputs.c_str());
+        }
+    }
+    return rep.failed() > 0 ? 1 : 0;
+}
+
+}  // namespace quatref::cli

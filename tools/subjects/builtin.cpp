@@ -1,0 +1,36 @@
+// quatref vectors — the registry of built-in subjects (subject.hpp).
+#include "builtin_adapters.hpp"
+
+#include <stdexcept>
+
+namespace quatref::vec {
+
+namespace {
+
+struct entry {
+    const char* name;
+    std::unique_ptr<subject> (*make)();
+};
+
+const entry kBuiltins[] = {
+    {reference_double_adapter::name, &make_reference_double_subject},
+    {naive_adapter::name, &make_naive_subject},
+};
+
+}  // namespace
+
+std::vector<std::string> builtin_subject_names() {
+    std::vector<std::string> names;
+    for (const auto& e : kBuiltins) names.emplace_back(e.name);
+    return names;
+}
+
+std::unique_ptr<subject> make_builtin_subject(const std::string& name) {
+    for (const auto& e : kBuiltins)
+        if (name == e.name) return e.make();
+    std::string known;
+    for (const auto& e : kBuiltins) known += (known.empty() ? "" : ", ") + std::string(e.name);
+    throw std::invalid_argument("unknown built-in subject '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace quatref::vec

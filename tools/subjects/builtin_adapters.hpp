@@ -1,0 +1,82 @@
+// quatref vectors — the static adapters of the built-in subjects (subject.hpp),
+// exposed so that tests can call them directly as well as through
+// make_builtin_subject(). Definitions: reference_double.cpp, naive.cpp.
+#pragma once
+
+#include "subject.hpp"
+
+#include <memory>
+#include <string>
+
+namespace quatref::vec {
+
+/// The reference (quatref::ref) instantiated at T = double. Every operation of
+/// the catalogue; invalid input throws quatref::ref::invalid_input.
+struct reference_double_adapter {
+    static constexpr const char* name = "reference-double";
+    static std::string version();
+    static convention_spec convention();
+
+    static quat_d add(const quat_d& a, const quat_d& b);
+    static quat_d subtract(const quat_d& a, const quat_d& b);
+    static quat_d scale(double s, const quat_d& a);
+    static quat_d conjugate(const quat_d& a);
+    static quat_d product(const quat_d& a, const quat_d& b);
+    static double squared_norm(const quat_d& a);
+    static double norm(const quat_d& a);
+    static quat_d normalize(const quat_d& a);
+    static quat_d inverse(const quat_d& a);
+    static quat_d from_axis_angle(const vec3_d& axis, double angle);
+    static axis_angle_d to_axis_angle(const quat_d& q);
+    static vec3_d rotate(const quat_d& q, const vec3_d& v);
+    static mat3_d to_matrix(const quat_d& q);
+    static quat_d from_matrix(const mat3_d& m);
+    static quat_d error_quaternion(const quat_d& q, const quat_d& q_desired);
+    static quat_d derivative(const quat_d& q, const vec3_d& w);
+    static quat_d propagate(const quat_d& q, const vec3_d& w, double dt);
+    static quat_d exp(const quat_d& a);
+    static quat_d log(const quat_d& a);
+    static quat_d from_rotation_vector(const vec3_d& r);
+    static vec3_d to_rotation_vector(const quat_d& q);
+    static quat_d slerp(const quat_d& a, const quat_d& b, double t);
+    static double angle_between(const quat_d& a, const quat_d& b);
+};
+
+/// Textbook formulas in plain double with no robustness measures (naive.cpp
+/// lists which formula breaks where). Never throws: bad input gives NaN, inf
+/// or a wrong finite answer.
+struct naive_adapter {
+    static constexpr const char* name = "naive";
+    static std::string version();
+    static convention_spec convention();
+
+    static quat_d add(const quat_d& a, const quat_d& b);
+    static quat_d subtract(const quat_d& a, const quat_d& b);
+    static quat_d scale(double s, const quat_d& a);
+    static quat_d conjugate(const quat_d& a);
+    static quat_d product(const quat_d& a, const quat_d& b);
+    static double squared_norm(const quat_d& a);
+    static double norm(const quat_d& a);
+    static quat_d normalize(const quat_d& a);
+    static quat_d inverse(const quat_d& a);
+    static quat_d from_axis_angle(const vec3_d& axis, double angle);
+    static axis_angle_d to_axis_angle(const quat_d& q);
+    static vec3_d rotate(const quat_d& q, const vec3_d& v);
+    static mat3_d to_matrix(const quat_d& q);
+    static quat_d from_matrix(const mat3_d& m);
+    static quat_d error_quaternion(const quat_d& q, const quat_d& q_desired);
+    static quat_d derivative(const quat_d& q, const vec3_d& w);
+    static quat_d propagate(const quat_d& q, const vec3_d& w, double dt);
+    static quat_d exp(const quat_d& a);
+    static quat_d log(const quat_d& a);
+    static quat_d from_rotation_vector(const vec3_d& r);
+    static vec3_d to_rotation_vector(const quat_d& q);
+    static quat_d slerp(const quat_d& a, const quat_d& b, double t);
+    static double angle_between(const quat_d& a, const quat_d& b);
+};
+
+/// Registration: one factory per built-in subject (used by builtin.cpp).
+std::unique_ptr<subject> make_reference_double_subject();
+std::unique_ptr<subject> make_naive_subject();
+
+}  // namespace quatref::vec

@@ -1,0 +1,190 @@
+// quatref vectors — built-in subject "naive": the textbook formulas, in plain
+// double, with NO robustness measures: no scaling, no zero or domain checks,
+// no normalisation of inputs, acos where atan2 belongs, no pivoting. It exists
+// to show that the golden vectors catch the classic bugs; it is NOT meant to
+// be fixed. Convention: Hamilton, scalar-first, active. It never throws: where
+// the reference refuses an input (an `invalid` test) this subject returns NaN,
+// inf or a finite wrong answer with status ok.
+//
+// Which formula breaks where (tests/subjects_test.cpp checks each hard break):
+//   norm, squared_norm   w^2+x^2+y^2+z^2 unscaled: overflows to inf for |q| above
+//                        ~1.3e154; below ~1.5e-154 the squares are subnormal
+//                        (digits lost) and below ~2e-162 they are 0. The true
+//                        norm is representable in both ranges.
+//   normalize            q / norm: 0 above ~1.3e154; wrong, inf or NaN below
+//                        ~1.5e-154; 0/0 = NaN for q = 0 (not an error).
+//   inverse              conj / squared_norm: 0 above ~1.3e154; wrong or inf
+//                        below ~1.5e-154; NaN for q = 0 (not an error).
+//   from_axis_angle      the axis is not normalised: a non-unit axis gives a
+//                        non-unit q (wrong rotation); a zero axis gives [cos, 0].
+//   to_axis_angle        2 acos(w) assumes |q| = 1: NaN for w > 1, wrong angle for
+//                        any non-unit q; acos loses half the digits near 0 (an
+//                        angle below ~2e-8 comes out 0: cos(angle/2) rounds to
+//                        1) and near pi; at w = 0 the axis sign is not
+//                        canonicalised (v = -n gives axis -n).
+//   rotate               q [0,v] q* assumes |q| = 1: scales v by |q|^2; q = 0 gives 0.
+//   to_matrix            unit-only form: for non-unit q not a rotation matrix
+//                        (e.g. q = (0,0,0,2): R00 = -7); q = 0 gives I.
+//   from_matrix          trace-only, no pivot: w = sqrt(1+tr)/2 -> 0 at angle pi,
+//                        so the other components are 0/0 = NaN or x/0 = inf there
+//                        (e.g. diag(1,-1,-1)); sqrt of a negative (NaN) when
+//                        rounding puts tr below -1; cancellation in 1+tr loses
+//                        accuracy near pi; a non-orthogonal matrix is not projected.
+//   error_quaternion     q conj(qd) assumes |qd| = 1: scaled by |qd|^2; qd = 0 gives 0.
+//   derivative           0.5 q [0,w]: the formula itself is fine.
+//   propagate            sin(|w|dt/2)/|w|: 0/0 = NaN at w = 0.
+//   exp                  sin|v|/|v|: 0/0 = NaN for a real quaternion (v = 0).
+//   log                  acos(w/|a|)/|v|: 0/0 = NaN for a real quaternion; acos
+//                        loses accuracy for small |v|; |a| overflows as norm does.
+//   from_rotation_vector sin(t/2)/t: NaN at r = 0.
+//   to_rotation_vector   2 acos(w) v / sqrt(1-w^2): NaN at the identity (0*0/0) and
+//                        for w > 1; acos inaccurate near 0; assumes |q| = 1.
+//   slerp                above the d > 0.9995 cut-off normalised lerp is not slerp:
+//                        up to ~1e-6 rad off in rotation angle (half-angle
+//                        acos(0.9995) = 0.0316); inputs are not normalised; the
+//                        acos/sin(th) quotient loses accuracy just below the cut-off.
+//   angle_between        2 acos(min(1,|d|)): an angle below ~2e-8 comes out 0,
+//                        ~sqrt(u) absolute error near 0; assumes unit inputs.
+#include "builtin_adapters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace quatref::vec {
+
+namespace {
+
+quat_d mul(const quat_d& a, const quat_d& b) {  // eq. 5, multiplied out
+    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+            a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+            a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+quat_d conj(const quat_d& q) { return {q.w, -q.x, -q.y, -q.z}; }
+quat_d times(double s, const quat_d& q) { return {s * q.w, s * q.x, s * q.y, s * q.z}; }
+quat_d neg(const quat_d& q) { return {-q.w, -q.x, -q.y, -q.z}; }
+double sq(const quat_d& q) { return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z; }
+double len(const vec3_d& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+double dot(const quat_d& a, const quat_d& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
+quat_d unit(const quat_d& q) {
+    const double n = std::sqrt(sq(q));
+    return {q.w / n, q.x / n, q.y / n, q.z / n};
+}
+
+}  // namespace
+
+std::string naive_adapter::version() { return "textbook formulas"; }
+convention_spec naive_adapter::convention() { return {"hamilton", "scalar_first", "active"}; }
+
+quat_d naive_adapter::add(const quat_d& a, const quat_d& b) { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
+quat_d naive_adapter::subtract(const quat_d& a, const quat_d& b) {
+    return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
+}
+quat_d naive_adapter::scale(double s, const quat_d& a) { return times(s, a); }
+quat_d naive_adapter::conjugate(const quat_d& a) { return conj(a); }
+quat_d naive_adapter::product(const quat_d& a, const quat_d& b) { return mul(a, b); }
+double naive_adapter::squared_norm(const quat_d& a) { return sq(a); }
+double naive_adapter::norm(const quat_d& a) { return std::sqrt(sq(a)); }
+quat_d naive_adapter::normalize(const quat_d& a) { return unit(a); }
+quat_d naive_adapter::inverse(const quat_d& a) {
+    const double n2 = sq(a);
+    const quat_d c = conj(a);
+    return {c.w / n2, c.x / n2, c.y / n2, c.z / n2};
+}
+
+quat_d naive_adapter::from_axis_angle(const vec3_d& axis, double angle) {
+    const double s = std::sin(angle / 2);
+    return {std::cos(angle / 2), s * axis.x, s * axis.y, s * axis.z};
+}
+
+axis_angle_d naive_adapter::to_axis_angle(const quat_d& q_in) {
+    const quat_d q = q_in.w < 0 ? neg(q_in) : q_in;
+    const double angle = 2 * std::acos(q.w);
+    const double s = std::sqrt(1 - q.w * q.w);
+    if (s < 1e-12) return {{1, 0, 0}, angle};
+    return {{q.x / s, q.y / s, q.z / s}, angle};
+}
+
+vec3_d naive_adapter::rotate(const quat_d& q, const vec3_d& v) {
+    const quat_d r = mul(mul(q, {0, v.x, v.y, v.z}), conj(q));
+    return {r.x, r.y, r.z};
+}
+
+mat3_d naive_adapter::to_matrix(const quat_d& q) {
+    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+             {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+             {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+}
+
+// For the active R of to_matrix: R21 - R12 = 4wx, R02 - R20 = 4wy,
+// R10 - R01 = 4wz, and 1 + tr R = 4w^2 (unit q).
+quat_d naive_adapter::from_matrix(const mat3_d& m) {
+    const auto& R = m.m;
+    const double w = std::sqrt(1 + R[0][0] + R[1][1] + R[2][2]) / 2;
+    return {w, (R[2][1] - R[1][2]) / (4 * w), (R[0][2] - R[2][0]) / (4 * w), (R[1][0] - R[0][1]) / (4 * w)};
+}
+
+quat_d naive_adapter::error_quaternion(const quat_d& q, const quat_d& q_desired) {
+    return mul(q, conj(q_desired));
+}
+
+quat_d naive_adapter::derivative(const quat_d& q, const vec3_d& w) {
+    return times(0.5, mul(q, {0, w.x, w.y, w.z}));
+}
+
+quat_d naive_adapter::propagate(const quat_d& q, const vec3_d& w, double dt) {
+    const double n = len(w);
+    const double s = std::sin(n * dt / 2) / n;
+    return mul(q, {std::cos(n * dt / 2), s * w.x, s * w.y, s * w.z});
+}
+
+quat_d naive_adapter::exp(const quat_d& a) {
+    const double vn = len({a.x, a.y, a.z});
+    const double ew = std::exp(a.w);
+    const double s = ew * std::sin(vn) / vn;
+    return {ew * std::cos(vn), s * a.x, s * a.y, s * a.z};
+}
+
+quat_d naive_adapter::log(const quat_d& a) {
+    const double n = std::sqrt(sq(a));
+    const double vn = len({a.x, a.y, a.z});
+    const double s = std::acos(a.w / n) / vn;
+    return {std::log(n), s * a.x, s * a.y, s * a.z};
+}
+
+quat_d naive_adapter::from_rotation_vector(const vec3_d& r) {
+    const double t = len(r);
+    const double s = std::sin(t / 2) / t;
+    return {std::cos(t / 2), s * r.x, s * r.y, s * r.z};
+}
+
+vec3_d naive_adapter::to_rotation_vector(const quat_d& q_in) {
+    const quat_d q = q_in.w < 0 ? neg(q_in) : q_in;
+    const double f = 2 * std::acos(q.w) / std::sqrt(1 - q.w * q.w);
+    return {f * q.x, f * q.y, f * q.z};
+}
+
+quat_d naive_adapter::slerp(const quat_d& a, const quat_d& b_in, double t) {
+    quat_d b = b_in;
+    double d = dot(a, b);
+    if (d < 0) {
+        b = neg(b);
+        d = -d;
+    }
+    if (d > 0.9995)
+        return unit({a.w + t * (b.w - a.w), a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)});
+    const double th = std::acos(d);
+    const double st = std::sin(th);
+    const double ca = std::sin((1 - t) * th) / st, cb = std::sin(t * th) / st;
+    return {ca * a.w + cb * b.w, ca * a.x + cb * b.x, ca * a.y + cb * b.y, ca * a.z + cb * b.z};
+}
+
+double naive_adapter::angle_between(const quat_d& a, const quat_d& b) {
+    return 2 * std::acos(std::min(1.0, std::abs(dot(a, b))));
+}
+
+std::unique_ptr<subject> make_naive_subject() { return make_static_subject<naive_adapter>(); }
+
+}  // namespace quatref::vec

@@ -1,0 +1,54 @@
+#include "budgets.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace quatref::vec {
+
+budget_info budget_for(const operation_info& op) {
+    // name -> (budget, README anchor). Derivations: vectors/README.md.
+    static const std::map<std::string, budget_info> table = {
+        {"add", {0.5, "add-subtract-scale"}},
+        {"subtract", {0.5, "add-subtract-scale"}},
+        {"scale", {0.5, "add-subtract-scale"}},
+        {"conjugate", {0, "conjugate"}},
+        {"product", {4, "product"}},
+        {"squared_norm", {4, "squared_norm"}},
+        {"norm", {3, "norm"}},
+        {"normalize", {4, "normalize"}},
+        {"inverse", {5, "inverse"}},
+        {"from_axis_angle", {16, "from_axis_angle"}},
+        {"to_axis_angle", {12, "to_axis_angle"}},
+        {"rotate", {16, "rotate"}},
+        {"to_matrix", {8, "to_matrix"}},
+        {"from_matrix", {16, "from_matrix"}},
+        {"error_quaternion", {12, "error_quaternion"}},
+        {"derivative", {4, "derivative"}},
+        {"propagate", {16, "propagate"}},
+        {"exp", {16, "exp"}},
+        {"log", {16, "log"}},
+        {"from_rotation_vector", {16, "from_rotation_vector"}},
+        {"to_rotation_vector", {16, "to_rotation_vector"}},
+        {"slerp", {32, "slerp"}},
+        {"angle_between", {16, "angle_between"}},
+    };
+    return table.at(op.name);
+}
+
+double non_orthogonal_budget(double base, double d) { return base + d * 0x1p53; }
+
+double angle_aware_budget(const operation_info& op, double base, const values& in) {
+    auto len = [](const std::vector<double>& v, std::size_t from) {
+        long double s = 0;
+        for (std::size_t i = from; i < v.size(); ++i) s += static_cast<long double>(v[i]) * v[i];
+        return static_cast<double>(std::sqrt(s));
+    };
+    double angle = 0;
+    if (op.name == "exp") angle = len(in[0], 1);
+    else if (op.name == "from_rotation_vector") angle = len(in[0], 0);
+    else if (op.name == "propagate") angle = len(in[1], 0) * std::abs(in[2][0]);
+    else return base;
+    return std::isfinite(angle) ? base + 2 * angle : base;
+}
+
+}  // namespace quatref::vec

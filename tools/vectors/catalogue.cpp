@@ -1,0 +1,107 @@
+#include "catalogue.hpp"
+
+#include <stdexcept>
+
+namespace quatref::vec {
+
+std::size_t size_of(kind k) {
+    switch (k) {
+        case kind::quat: return 4;
+        case kind::vec3: return 3;
+        case kind::mat3: return 9;
+        case kind::scalar: return 1;
+    }
+    return 0;
+}
+const char* name_of(kind k) {
+    switch (k) {
+        case kind::quat: return "quat";
+        case kind::vec3: return "vec3";
+        case kind::mat3: return "mat3";
+        case kind::scalar: return "scalar";
+    }
+    return "?";
+}
+const char* name_of(metric m) {
+    switch (m) {
+        case metric::ulp: return "ulp";
+        case metric::normwise: return "normwise";
+        case metric::rotation: return "rotation";
+    }
+    return "?";
+}
+metric metric_from(const std::string& s) {
+    if (s == "ulp") return metric::ulp;
+    if (s == "normwise") return metric::normwise;
+    if (s == "rotation") return metric::rotation;
+    throw std::invalid_argument("unknown metric '" + s + "'");
+}
+const char* name_of(result r) {
+    switch (r) {
+        case result::valid: return "valid";
+        case result::invalid: return "invalid";
+        case result::acceptable: return "acceptable";
+    }
+    return "?";
+}
+result result_from(const std::string& s) {
+    if (s == "valid") return result::valid;
+    if (s == "invalid") return result::invalid;
+    if (s == "acceptable") return result::acceptable;
+    throw std::invalid_argument("unknown result '" + s + "'");
+}
+
+const std::vector<operation_info>& operations() {
+    using k = kind;
+    using m = metric;
+    static const std::vector<operation_info> ops = {
+        {"add", "algebra", {{"a", k::quat}, {"b", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "4"},
+        {"subtract", "algebra", {{"a", k::quat}, {"b", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "4"},
+        {"scale", "algebra", {{"s", k::scalar}, {"a", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "4"},
+        {"conjugate", "algebra", {{"a", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "8"},
+        {"product", "product", {{"a", k::quat}, {"b", k::quat}}, {{"q", k::quat}}, m::normwise, true, false, "5, 6"},
+        {"squared_norm", "norm", {{"a", k::quat}}, {{"s", k::scalar}}, m::ulp, false, false, "10, 11"},
+        {"norm", "norm", {{"a", k::quat}}, {{"s", k::scalar}}, m::ulp, false, false, "10"},
+        {"normalize", "norm", {{"a", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "10"},
+        {"inverse", "norm", {{"a", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "9"},
+        {"from_axis_angle", "axis_angle", {{"axis", k::vec3}, {"angle", k::scalar}}, {{"q", k::quat}}, m::rotation,
+         false, false, "14"},
+        {"to_axis_angle", "axis_angle", {{"q", k::quat}}, {{"axis", k::vec3}, {"angle", k::scalar}}, m::normwise,
+         false, false, "14"},
+        {"rotate", "rotate", {{"q", k::quat}, {"v", k::vec3}}, {{"v", k::vec3}}, m::normwise, false, true, "17, 18"},
+        {"to_matrix", "matrix", {{"q", k::quat}}, {{"m", k::mat3}}, m::normwise, false, true, "19, 20"},
+        {"from_matrix", "from_matrix", {{"m", k::mat3}}, {{"q", k::quat}}, m::rotation, false, true, "21, 22"},
+        {"error_quaternion", "error_quaternion", {{"q", k::quat}, {"q_desired", k::quat}}, {{"q", k::quat}},
+         m::normwise, true, false, "23"},
+        {"derivative", "kinematics", {{"q", k::quat}, {"w", k::vec3}}, {{"q_dot", k::quat}}, m::normwise, false, false,
+         "24, 25"},
+        {"propagate", "kinematics", {{"q", k::quat}, {"w", k::vec3}, {"dt", k::scalar}}, {{"q", k::quat}},
+         m::normwise, false, false, "26, 27"},
+        {"exp", "exp_log", {{"a", k::quat}}, {{"q", k::quat}}, m::normwise, false, false, "-"},
+        {"log", "exp_log", {{"a", k::quat}}, {{"q", k::quat}}, m::normwise, false, false, "-"},
+        {"from_rotation_vector", "exp_log", {{"r", k::vec3}}, {{"q", k::quat}}, m::rotation, false, false, "-"},
+        {"to_rotation_vector", "exp_log", {{"q", k::quat}}, {{"r", k::vec3}}, m::normwise, false, false, "-"},
+        {"slerp", "slerp", {{"a", k::quat}, {"b", k::quat}, {"t", k::scalar}}, {{"q", k::quat}}, m::rotation, false,
+         false, "-"},
+        {"angle_between", "slerp", {{"a", k::quat}, {"b", k::quat}}, {{"angle", k::scalar}}, m::normwise, false,
+         false, "-"},
+    };
+    return ops;
+}
+
+const operation_info& operation(const std::string& name) {
+    for (const auto& op : operations())
+        if (op.name == name) return op;
+    throw std::invalid_argument("unknown operation '" + name + "'");
+}
+
+std::vector<double> to_storage(const std::string& storage, const std::vector<double>& q) {
+    if (storage == "scalar_last") return {q[1], q[2], q[3], q[0]};
+    return q;
+}
+std::vector<double> from_storage(const std::string& storage, const std::vector<double>& s) {
+    if (storage == "scalar_last") return {s[3], s[0], s[1], s[2]};
+    return s;
+}
+
+}  // namespace quatref::vec

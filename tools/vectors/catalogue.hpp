@@ -1,0 +1,69 @@
+// quatref vectors — the catalogue of operations that golden vectors exist
+// for: their inputs, outputs, error metric and which conventions they depend
+// on. Shared by the generator, the checker and the subjects; the file format
+// (vectors/README.md) names operations, inputs and outputs exactly as here.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace quatref::vec {
+
+/// The shape of one input or output value.
+enum class kind {
+    quat,    ///< 4 numbers, in the file in the group's storage order
+    vec3,    ///< 3 numbers (x, y, z)
+    mat3,    ///< 9 numbers, row-major
+    scalar,  ///< 1 number
+};
+std::size_t size_of(kind k);
+const char* name_of(kind k);
+
+/// How the error of a computed output against the exact value is measured
+/// (vectors/README.md, "Metrics"). Units: ulps for `ulp`, u = 2^-53 otherwise.
+enum class metric {
+    ulp,       ///< max over components of |c - x| / ulp(x)
+    normwise,  ///< max over components of |c - x| / (u * scale), scale given per test
+    rotation,  ///< max(angle between the rotations of c and x, | |c| - 1 |) / u, double cover folded
+};
+const char* name_of(metric m);
+metric metric_from(const std::string& s);
+
+enum class result { valid, invalid, acceptable };
+const char* name_of(result r);
+result result_from(const std::string& s);
+
+/// The conventions a group's tests are stated in (reference/CONVENTIONS.md).
+struct convention_spec {
+    std::string product = "hamilton";     ///< hamilton | shuster
+    std::string storage = "scalar_first"; ///< scalar_first | scalar_last
+    std::string sense = "active";         ///< active | passive
+    friend bool operator==(const convention_spec&, const convention_spec&) = default;
+    std::string str() const { return product + "/" + sense + "/" + storage; }
+};
+
+struct operation_info {
+    std::string name;
+    std::string family;  ///< the vector file it lives in: vectors/<family>.json
+    std::vector<std::pair<std::string, kind>> inputs;
+    std::vector<std::pair<std::string, kind>> outputs;
+    metric m;
+    bool depends_on_product = false;  ///< has Hamilton and Shuster groups
+    bool depends_on_sense = false;    ///< has active and passive groups
+    std::string equations;            ///< design-document equations
+};
+
+const std::vector<operation_info>& operations();
+/// Throws std::invalid_argument for an unknown name.
+const operation_info& operation(const std::string& name);
+
+/// Values of one call: one flat vector of doubles per input or output, quaternions in
+/// canonical scalar-first order (w, x, y, z) whatever the storage order of the file.
+using values = std::vector<std::vector<double>>;
+
+/// Reorder a quaternion between scalar-first (canonical) and a storage order.
+std::vector<double> to_storage(const std::string& storage, const std::vector<double>& wxyz);
+std::vector<double> from_storage(const std::string& storage, const std::vector<double>& stored);
+
+}  // namespace quatref::vec

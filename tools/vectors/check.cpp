@@ -1,0 +1,427 @@
+#include "check.hpp"
+
+#include "numbers.hpp"
+
+#include <quatref/reference/scalar.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace quatref::vec {
+
+namespace {
+
+using json = nlohmann::json;
+using mp = quatref::ref::mpfr_real_t<40>;  // measuring errors of doubles needs ~110 bits; 136 here
+const mp u_mp = mp(1) / pow(mp(2), 53);
+
+[[noreturn]] void bad(const std::string& file, const std::string& id, const std::string& what) {
+    throw vector_file_error(file + (id.empty() ? "" : ": test " + id) + ": " + what);
+}
+
+const json& field(const json& o, const char* key, const std::string& file, const std::string& id) {
+    if (!o.is_object() || !o.contains(key)) bad(file, id, std::string("missing \"") + key + "\"");
+    return o.at(key);
+}
+
+std::string str_field(const json& o, const char* key, const std::string& file, const std::string& id) {
+    const json& v = field(o, key, file, id);
+    if (!v.is_string()) bad(file, id, std::string("\"") + key + "\" is not a string");
+    return v.get<std::string>();
+}
+
+/// Reads the named values of an input/output object, checking names and sizes.
+std::vector<std::vector<std::string>> read_texts(const json& o, const std::vector<std::pair<std::string, kind>>& names,
+                                                 const std::string& what, const std::string& file,
+                                                 const std::string& id) {
+    if (!o.is_object()) bad(file, id, "\"" + what + "\" is not an object");
+    std::vector<std::vector<std::string>> out;
+    for (const auto& [name, k] : names) {
+        if (!o.contains(name)) bad(file, id, "\"" + what + "\" has no \"" + name + "\"");
+        const json& a = o.at(name);
+        if (!a.is_array() || a.size() != size_of(k))
+            bad(file, id, "\"" + what + "." + name + "\" must be an array of " + std::to_string(size_of(k)) + " numbers");
+        std::vector<std::string> t;
+        for (const auto& x : a) {
+            if (!x.is_string()) bad(file, id, "\"" + what + "." + name + "\" holds a non-string");
+            t.push_back(x.get<std::string>());
+        }
+        out.push_back(std::move(t));
+    }
+    if (o.size() != names.size()) bad(file, id, "\"" + what + "\" has unexpected entries");
+    return out;
+}
+
+values parse_values(const std::vector<std::vector<std::string>>& t, const std::vector<std::pair<std::string, kind>>& names,
+                    const std::string& storage, const std::string& file, const std::string& id) {
+    values v;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        std::vector<double> d;
+        for (const auto& s : t[i]) {
+            try {
+                d.push_back(parse_hex(s));
+            } catch (const std::invalid_argument& e) {
+                bad(file, id, e.what());
+            }
+        }
+        v.push_back(names[i].second == kind::quat ? from_storage(storage, d) : d);
+    }
+    return v;
+}
+
+std::vector<std::vector<mp>> parse_exact(const std::vector<std::vector<std::string>>& t,
+                                         const std::vector<std::pair<std::string, kind>>& names,
+                                         const std::string& storage, const std::string& file, const std::string& id) {
+    std::vector<std::vector<mp>> v;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        std::vector<mp> d;
+        for (const auto& s : t[i]) {
+            // A decimal number: digits, one optional '.', optional exponent.
+            const bool ok = !s.empty() && s.find_first_not_of("0123456789.eE+-") == std::string::npos;
+            if (!ok) bad(file, id, "exact value \"" + s + "\" is not a decimal number");
+            try {
+                d.emplace_back(s);
+            } catch (const std::exception&) {
+                bad(file, id, "exact value \"" + s + "\" is not a decimal number");
+            }
+        }
+        if (names[i].second == kind::quat && storage == "scalar_last") d = {d[3], d[0], d[1], d[2]};
+        v.push_back(std::move(d));
+    }
+    return v;
+}
+
+mp ulp_mp(const mp& x, double rounded) {
+    if (x == 0) return mp(ulp_of(0.0));
+    double u = ulp_of(rounded);
+    // x just below a power of two may round up to it: its own spacing is half.
+    if (std::isfinite(rounded) && abs(x) < mp(std::abs(rounded)) && std::abs(rounded) == std::ldexp(1.0, std::ilogb(rounded)))
+        u /= 2;
+    return mp(std::max(u, ulp_of(0.0)));
+}
+
+/// The error of `got` against the exact answer, in the metric's unit.
+double measure(metric m, const values& got, const std::vector<std::vector<mp>>& exact, const values& rounded,
+               double scale) {
+    mp worst(0);
+    for (const auto& g : got)
+        for (double x : g)
+            if (!std::isfinite(x)) return INFINITY;
+    if (m == metric::rotation) {
+        const auto& c = got[0];
+        const auto& e = exact[0];
+        const mp cw(c[0]), cx(c[1]), cy(c[2]), cz(c[3]);
+        const mp n = sqrt(cw * cw + cx * cx + cy * cy + cz * cz);
+        if (n == 0) return INFINITY;
+        // d = conj(e) (.) c: the rotation from the exact to the computed answer.
+        const mp dw = e[0] * cw + e[1] * cx + e[2] * cy + e[3] * cz;
+        const mp dx = e[0] * cx - e[1] * cw - e[2] * cz + e[3] * cy;
+        const mp dy = e[0] * cy - e[2] * cw - e[3] * cx + e[1] * cz;
+        const mp dz = e[0] * cz - e[3] * cw - e[1] * cy + e[2] * cx;
+        const mp angle = mp(2) * atan2(sqrt(dx * dx + dy * dy + dz * dz), mp(abs(dw)));
+        worst = std::max(angle, mp(abs(mp(n - 1)))) / u_mp;
+        return static_cast<double>(worst);
+    }
+    for (std::size_t o = 0; o < got.size(); ++o)
+        for (std::size_t i = 0; i < got[o].size(); ++i) {
+            const mp diff = abs(mp(mp(got[o][i]) - exact[o][i]));
+            const mp e = m == metric::ulp ? diff / ulp_mp(exact[o][i], rounded[o][i]) : diff / (u_mp * mp(scale));
+            worst = std::max(worst, e);
+        }
+    return static_cast<double>(worst);
+}
+
+bool matches(const operation_info& op, const convention_spec& group, const convention_spec& subj) {
+    if (op.depends_on_product && group.product != subj.product) return false;
+    if (op.depends_on_sense && group.sense != subj.sense) return false;
+    return group.storage == subj.storage;
+}
+
+std::string inputs_text(const json& input) { return input.dump(); }
+
+void record(cell& c, double err, const std::string& id, const std::string& inputs) {
+    c.errors.push_back(err);
+    if (c.errors.size() == 1 || err > c.worst) {
+        c.worst = err;
+        c.worst_id = id;
+        c.worst_inputs = inputs;
+    }
+}
+
+}  // namespace
+
+double cell::median() const {
+    if (errors.empty()) return 0;
+    std::vector<double> e = errors;
+    std::nth_element(e.begin(), e.begin() + static_cast<long>(e.size() / 2), e.end());
+    return e[e.size() / 2];
+}
+double cell::p99() const {
+    if (errors.empty()) return 0;
+    std::vector<double> e = errors;
+    std::sort(e.begin(), e.end());
+    return e[std::min(e.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(e.size()))) - 1)];
+}
+
+long check_report::failed() const {
+    long n = 0;
+    for (const auto& [op, flags] : cells) n += flags.at("*").failed;
+    return n;
+}
+long check_report::run() const {
+    long n = 0;
+    for (const auto& [op, flags] : cells) n += flags.at("*").run;
+    return n;
+}
+
+std::vector<std::filesystem::path> vector_files(const std::filesystem::path& path) {
+    std::vector<std::filesystem::path> out;
+    if (std::filesystem::is_directory(path)) {
+        for (const auto& e : std::filesystem::directory_iterator(path))
+            if (e.path().extension() == ".json" && e.is_regular_file()) out.push_back(e.path());
+        std::sort(out.begin(), out.end());
+    } else if (std::filesystem::exists(path)) {
+        out.push_back(path);
+    } else {
+        throw vector_file_error(path.string() + ": no such file or directory");
+    }
+    if (out.empty()) throw vector_file_error(path.string() + ": no vector files (*.json) there");
+    return out;
+}
+
+check_report run_check(subject& s, const std::vector<std::filesystem::path>& files) {
+    check_report rep;
+    rep.subject = s.name();
+    rep.version = s.version();
+    rep.convention = s.convention();
+    for (const auto& path : files) {
+        const std::string file = path.string();
+        std::ifstream in(path, std::ios::binary);
+        if (!in) bad(file, "", "cannot be read");
+        json doc;
+        try {
+            doc = json::parse(in);
+        } catch (const json::exception& e) {
+            bad(file, "", std::string("not valid JSON: ") + e.what());
+        }
+        if (!doc.is_object() || doc.value("format", "") != "quatref-vectors")
+            bad(file, "", "not a quatref vector file (\"format\" must be \"quatref-vectors\")");
+        if (!doc.contains("format_version") || doc["format_version"] != 1)
+            bad(file, "", "unsupported format_version (this checker reads version 1)");
+        const json& groups = field(doc, "groups", file, "");
+        if (!groups.is_array()) bad(file, "", "\"groups\" is not an array");
+        ++rep.files;
+        for (const json& g : groups) {
+            const std::string opname = str_field(g, "operation", file, "");
+            const operation_info* op = nullptr;
+            try {
+                op = &operation(opname);
+            } catch (const std::invalid_argument& e) {
+                bad(file, "", e.what());
+            }
+            const json& cj = field(g, "convention", file, "");
+            const convention_spec conv{str_field(cj, "product", file, ""), str_field(cj, "storage", file, ""),
+                                       str_field(cj, "sense", file, "")};
+            if (str_field(g, "metric", file, "") != name_of(op->m))
+                bad(file, "", "group " + opname + ": metric must be " + name_of(op->m));
+            const json& bj = field(g, "budget", file, "");
+            if (!bj.is_number()) bad(file, "", "group " + opname + ": \"budget\" is not a number");
+            const double group_budget = bj.get<double>();
+            const json& tests = field(g, "tests", file, "");
+            if (!tests.is_array()) bad(file, "", "group " + opname + ": \"tests\" is not an array");
+            const std::string key = opname + " [" + conv.str() + "]";
+            const bool run_it = matches(*op, conv, rep.convention);
+            for (const json& t : tests) {
+                ++rep.tests_seen;
+                const std::string id = str_field(t, "id", file, "");
+                const json& flags_j = field(t, "flags", file, id);
+                if (!flags_j.is_array()) bad(file, id, "\"flags\" is not an array");
+                std::vector<std::string> flags;
+                for (const auto& f : flags_j) {
+                    if (!f.is_string()) bad(file, id, "a flag is not a string");
+                    flags.push_back(f.get<std::string>());
+                }
+                const json& input_j = field(t, "input", file, id);
+                const values inputs =
+                    parse_values(read_texts(input_j, op->inputs, "input", file, id), op->inputs, conv.storage, file, id);
+                result res;
+                try {
+                    res = result_from(str_field(t, "result", file, id));
+                } catch (const std::invalid_argument& e) {
+                    bad(file, id, e.what());
+                }
+                // The expected answers (parsed even when the subject skips them: a
+                // malformed file is an error whoever reads it).
+                std::vector<std::pair<values, std::vector<std::vector<mp>>>> answers;
+                auto read_answer = [&](const json& a) {
+                    const auto et = read_texts(field(a, "expected", file, id), op->outputs, "expected", file, id);
+                    const auto xt = read_texts(field(a, "exact", file, id), op->outputs, "exact", file, id);
+                    answers.emplace_back(parse_values(et, op->outputs, conv.storage, file, id),
+                                         parse_exact(xt, op->outputs, conv.storage, file, id));
+                };
+                if (res == result::valid) read_answer(t);
+                if (res == result::acceptable) {
+                    const json& alts = field(t, "alternatives", file, id);
+                    if (!alts.is_array() || alts.empty()) bad(file, id, "\"alternatives\" must be a non-empty array");
+                    for (const auto& a : alts) read_answer(a);
+                }
+                double scale = 1;
+                if (op->m == metric::normwise && res != result::invalid) {
+                    try {
+                        scale = parse_hex(str_field(t, "scale", file, id));
+                    } catch (const std::invalid_argument& e) {
+                        bad(file, id, e.what());
+                    }
+                    if (!(scale > 0)) bad(file, id, "\"scale\" must be positive");
+                }
+                double budget = group_budget;
+                if (t.contains("budget")) {
+                    if (!t["budget"].is_number()) bad(file, id, "\"budget\" is not a number");
+                    budget = t["budget"].get<double>();
+                }
+                if (!run_it) {
+                    ++rep.tests_skipped_convention;
+                    continue;
+                }
+
+                const call_result cr = s.call(opname, inputs);
+                std::vector<cell*> targets = {&rep.cells[key]["*"]};
+                for (const auto& f : flags) targets.push_back(&rep.cells[key][f]);
+                for (cell* c : targets) {
+                    c->budget = std::max(c->budget, group_budget);
+                    c->unit = op->m == metric::ulp ? "ulp" : "u";
+                }
+                if (cr.st == call_result::status::unsupported) {
+                    for (cell* c : targets) ++c->not_available;
+                    continue;
+                }
+                bool ok = false;
+                std::string what;
+                double err = 0;
+                if (res == result::invalid) {
+                    ok = cr.st == call_result::status::error;
+                    if (!ok) what = "accepted an input it must refuse";
+                } else if (cr.st == call_result::status::error) {
+                    what = "refused a valid input: " + cr.message;
+                } else {
+                    if (cr.outputs.size() != op->outputs.size()) {
+                        what = "answered with the wrong number of outputs";
+                    } else {
+                        err = INFINITY;
+                        for (const auto& [rounded, exact] : answers)
+                            err = std::min(err, measure(op->m, cr.outputs, exact, rounded, scale));
+                        ok = err <= budget;
+                        if (!ok) {
+                            std::ostringstream os;
+                            os << "error " << err << " " << (op->m == metric::ulp ? "ulp" : "u") << " > budget " << budget;
+                            what = os.str();
+                        }
+                    }
+                }
+                for (cell* c : targets) {
+                    ++c->run;
+                    ok ? ++c->passed : ++c->failed;
+                    if (res != result::invalid && cr.st == call_result::status::ok && cr.outputs.size() == op->outputs.size())
+                        record(*c, err, id, inputs_text(input_j));
+                }
+                if (!ok)
+                    rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text(input_j)});
+            }
+        }
+    }
+    return rep;
+}
+
+std::string report_text(const check_report& r, bool all_flags) {
+    std::ostringstream os;
+    os << "subject " << r.subject << " (" << r.version << "), convention " << r.convention.str() << "\n";
+    char line[512];
+    std::snprintf(line, sizeof line, "%-48s %-18s %6s %6s %6s %5s %10s %10s %10s %8s  %s\n", "operation [convention]", "flag",
+                  "run", "pass", "fail", "n/a", "worst", "median", "p99", "budget", "worst test");
+    os << line;
+    for (const auto& [key, flags] : r.cells)
+        for (const auto& [flag, c] : flags) {
+            if (!all_flags && flag != "*" && c.failed == 0) continue;
+            std::snprintf(line, sizeof line, "%-48s %-18s %6ld %6ld %6ld %5ld %10.3g %10.3g %10.3g %8.3g  %s\n",
+                          flag == "*" ? key.c_str() : "", flag == "*" ? "(all)" : flag.c_str(), c.run, c.passed,
+                          c.failed, c.not_available, c.worst, c.median(), c.p99(), c.budget, c.worst_id.c_str());
+            os << line;
+        }
+    os << r.run() << " tests run, " << r.run() - r.failed() << " passed, " << r.failed() << " failed ("
+       << r.tests_skipped_convention << " tests of other conventions skipped, " << r.files << " files)\n";
+    return os.str();
+}
+
+std::string report_json(const check_report& r) {
+    nlohmann::ordered_json j;
+    j["subject"] = r.subject;
+    j["version"] = r.version;
+    j["convention"] = {{"product", r.convention.product}, {"storage", r.convention.storage}, {"sense", r.convention.sense}};
+    j["tests_run"] = r.run();
+    j["tests_failed"] = r.failed();
+    j["tests_skipped_convention"] = r.tests_skipped_convention;
+    nlohmann::ordered_json ops = nlohmann::ordered_json::array();
+    for (const auto& [key, flags] : r.cells)
+        for (const auto& [flag, c] : flags)
+            ops.push_back({{"operation", key}, {"flag", flag}, {"run", c.run}, {"passed", c.passed}, {"failed", c.failed},
+                           {"not_available", c.not_available}, {"worst", std::isfinite(c.worst) ? c.worst : 1e308},
+                           {"worst_test", c.worst_id}, {"worst_inputs", c.worst_inputs}, {"median", c.median()},
+                           {"p99", c.p99()}, {"budget", c.budget}, {"unit", c.unit}});
+    j["cells"] = ops;
+    nlohmann::ordered_json f = nlohmann::ordered_json::array();
+    for (const auto& x : r.failures)
+        f.push_back({{"file", x.file}, {"id", x.id}, {"flags", x.flags}, {"comment", x.comment}, {"what", x.what},
+                     {"input", x.inputs}});
+    j["failures"] = f;
+    return j.dump(1) + "\n";
+}
+
+std::string report_junit(const check_report& r) {
+    auto esc = [](const std::string& s) {
+        std::string o;
+        for (char ch : s) {
+            switch (ch) {
+                case '&': o += "&amp;"; break;
+                case '<': o += "&lt;"; break;
+                case '>': o += "&gt;"; break;
+                case '"': o += "&quot;"; break;
+                default: o += ch;
+            }
+        }
+        return o;
+    };
+    std::ostringstream os;
+    os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"quatref check " << esc(r.subject) << "\" tests=\""
+       << r.run() << "\" failures=\"" << r.failed() << "\">\n";
+    for (const auto& [key, flags] : r.cells) {
+        const cell& all = flags.at("*");
+        os << " <testsuite name=\"" << esc(key) << "\" tests=\"" << flags.size() - 1 << "\" failures=\"";
+        long nf = 0;
+        for (const auto& [flag, c] : flags) nf += flag != "*" && c.failed > 0;
+        os << nf << "\" skipped=\"" << (all.not_available > 0 ? 1 : 0) << "\">\n";
+        for (const auto& [flag, c] : flags) {
+            if (flag == "*") continue;
+            os << "  <testcase classname=\"" << esc(key) << "\" name=\"" << esc(flag) << "\">";
+            if (c.failed > 0) {
+                os << "<failure message=\"" << c.failed << " of " << c.run << " failed; worst " << c.worst << " "
+                   << c.unit << " (budget " << c.budget << ") at test " << esc(c.worst_id) << "\">";
+                for (const auto& x : r.failures)
+                    if (x.what.rfind(key + ":", 0) == 0 && std::find(x.flags.begin(), x.flags.end(), flag) != x.flags.end())
+                        os << esc(x.id + ": " + x.what + " input " + x.inputs) << "\n";
+                os << "</failure>";
+            } else if (c.run == 0 && c.not_available > 0) {
+                os << "<skipped message=\"not available in this subject\"/>";
+            }
+            os << "</testcase>\n";
+        }
+        os << " </testsuite>\n";
+    }
+    os << "</testsuites>\n";
+    return os.str();
+}
+
+}  // namespace quatref::vec

@@ -1,0 +1,64 @@
+// quatref vectors — `quatref check`: runs a subject on vector files and
+// measures every answer against the exact value, in the group's metric.
+#pragma once
+
+#include "subject.hpp"
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace quatref::vec {
+
+/// A malformed vector file: names the file and, where known, the test id.
+struct vector_file_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct failure {
+    std::string file, id, comment;
+    std::vector<std::string> flags;
+    std::string what;     ///< e.g. "error 7.2 > budget 4", "accepted invalid input", "refused: <message>"
+    std::string inputs;   ///< the inputs as in the file (hex), for reproduction
+};
+
+/// Statistics of one (operation, convention, flag) cell; flag "*" is the whole operation.
+struct cell {
+    long run = 0, passed = 0, failed = 0, not_available = 0;
+    std::vector<double> errors;  ///< of answered valid/acceptable tests, in the metric's unit
+    double worst = 0;
+    std::string worst_id, worst_inputs;
+    double budget = 0;
+    std::string unit;
+    double median() const;
+    double p99() const;
+};
+
+struct check_report {
+    std::string subject, version;
+    convention_spec convention;
+    long files = 0, tests_seen = 0, tests_skipped_convention = 0;
+    /// key: operation + " [" + convention + "]", then flag ("*" for all).
+    std::map<std::string, std::map<std::string, cell>> cells;
+    std::vector<failure> failures;  ///< every failure
+    long failed() const;
+    long run() const;
+};
+
+/// Every *.json file under `path` (or `path` itself), sorted.
+std::vector<std::filesystem::path> vector_files(const std::filesystem::path& path);
+
+/// Checks subject `s` against the files. Throws vector_file_error for a
+/// malformed file (nothing is half-reported: the report is returned only
+/// when every file was read).
+check_report run_check(subject& s, const std::vector<std::filesystem::path>& files);
+
+/// Machine-readable forms of the report.
+std::string report_json(const check_report& r);
+std::string report_junit(const check_report& r);
+/// The human-readable table.
+std::string report_text(const check_report& r, bool all_flags);
+
+}  // namespace quatref::vec

@@ -1,0 +1,243 @@
+// The only translation unit that instantiates the reference for the
+// generator (four scalar types: two backends at two precisions).
+#include "evaluate.hpp"
+
+#include <quatref/reference.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace quatref::vec {
+
+namespace {
+
+using namespace quatref::ref;
+
+template <class T>
+using outputs = std::vector<std::vector<T>>;
+
+template <class T>
+quat<T> q_of(const std::vector<double>& v) {
+    return {T(v[0]), T(v[1]), T(v[2]), T(v[3])};
+}
+template <class T>
+vec3<T> v_of(const std::vector<double>& v) {
+    return {T(v[0]), T(v[1]), T(v[2])};
+}
+template <class T>
+mat3<T> m_of(const std::vector<double>& v) {
+    mat3<T> m;
+    for (int i = 0; i < 9; ++i) m.m[i / 3][i % 3] = T(v[static_cast<std::size_t>(i)]);
+    return m;
+}
+template <class T> std::vector<T> fl(const quat<T>& q) { return {q.w, q.x, q.y, q.z}; }
+template <class T> std::vector<T> fl(const vec3<T>& v) { return {v.x, v.y, v.z}; }
+template <class T> std::vector<T> fl(const mat3<T>& m) {
+    std::vector<T> r;
+    for (const auto& row : m.m) r.insert(r.end(), row.begin(), row.end());
+    return r;
+}
+
+template <class T>
+T max_abs(const std::vector<T>& v) {
+    T m(0);
+    for (const T& x : v) m = std::max(m, T(abs(x)));
+    return m;
+}
+
+/// Every answer of the case (one, or the alternatives of an ambiguity) and
+/// the normwise scale. Throws invalid_input when the reference refuses.
+template <class T>
+std::vector<outputs<T>> compute(const test_case& c, T& scale) {
+    const auto& in = c.inputs;
+    const std::string& op = c.op;
+    const bool shus = c.conv.product == "shuster", passive = c.conv.sense == "passive";
+    scale = T(1);
+    auto single = [](std::vector<T> v) { return std::vector<outputs<T>>{{std::move(v)}}; };
+    if (op == "add") return single(fl(add(q_of<T>(in[0]), q_of<T>(in[1]))));
+    if (op == "subtract") return single(fl(subtract(q_of<T>(in[0]), q_of<T>(in[1]))));
+    if (op == "scale") return single(fl(ref::scale(T(in[0][0]), q_of<T>(in[1]))));
+    if (op == "conjugate") return single(fl(conjugate(q_of<T>(in[0]))));
+    if (op == "product") {
+        const quat<T> a = q_of<T>(in[0]), b = q_of<T>(in[1]);
+        scale = norm(a) * norm(b);
+        return single(fl(shus ? shuster(a, b) : hamilton(a, b)));
+    }
+    if (op == "squared_norm") return single({squared_norm(q_of<T>(in[0]))});
+    if (op == "norm") return single({norm(q_of<T>(in[0]))});
+    if (op == "normalize") return single(fl(normalize(q_of<T>(in[0]))));
+    if (op == "inverse") return single(fl(inverse(q_of<T>(in[0]))));
+    if (op == "from_axis_angle") return single(fl(from_axis_angle(v_of<T>(in[0]), T(in[1][0]))));
+    if (op == "to_axis_angle") {
+        const axis_angle<T> aa = to_axis_angle(q_of<T>(in[0]));
+        std::vector<outputs<T>> r = {{fl(aa.axis), {aa.angle}}};
+        if (c.ambiguity == "EitherAxisSignAtPi") r.push_back({fl(-aa.axis), {aa.angle}});
+        return r;
+    }
+    if (op == "rotate") {
+        const vec3<T> v = v_of<T>(in[1]);
+        scale = length(v);
+        return single(fl(passive ? rotate_passive(q_of<T>(in[0]), v) : ref::rotate(q_of<T>(in[0]), v)));
+    }
+    if (op == "to_matrix") return single(fl(passive ? passive_matrix(q_of<T>(in[0])) : active_matrix(q_of<T>(in[0]))));
+    if (op == "from_matrix")
+        return single(fl(passive ? quaternion_from_passive_matrix(m_of<T>(in[0]))
+                                 : quaternion_from_active_matrix(m_of<T>(in[0]))));
+    if (op == "error_quaternion") {
+        // eq. 23 read with the convention's own product: q (.) qd^-1 or q (x) qd^-1.
+        const quat<T> q = q_of<T>(in[0]), qd = q_of<T>(in[1]);
+        const quat<T> r = shus ? error_quaternion(q, qd) : detail::named("error_quaternion", [&] {
+            detail::require_finite(q, "error_quaternion");
+            return hamilton(q, inverse(qd));
+        });
+        scale = norm(q) / norm(qd);
+        return single(fl(r));
+    }
+    if (op == "derivative") {
+        const quat<T> q = q_of<T>(in[0]);
+        const vec3<T> w = v_of<T>(in[1]);
+        scale = norm(q) * length(w) / T(2);
+        return single(fl(derivative_eq25(q, w)));
+    }
+    if (op == "propagate") {
+        const quat<T> q = q_of<T>(in[0]);
+        const quat<T> r = propagate(q, v_of<T>(in[1]), T(in[2][0]));
+        scale = norm(q);
+        return single(fl(r));
+    }
+    if (op == "exp") {
+        const quat<T> r = ref::exp(q_of<T>(in[0]));
+        scale = norm(r);
+        return single(fl(r));
+    }
+    if (op == "log") {
+        const quat<T> r = ref::log(q_of<T>(in[0]));
+        scale = std::max(T(1), norm(r));
+        return single(fl(r));
+    }
+    if (op == "from_rotation_vector") return single(fl(from_rotation_vector(v_of<T>(in[0]))));
+    if (op == "to_rotation_vector") {
+        const vec3<T> r = to_rotation_vector(q_of<T>(in[0]));
+        std::vector<outputs<T>> out = {{fl(r)}};
+        if (c.ambiguity == "EitherAxisSignAtPi") out.push_back({fl(-r)});
+        return out;
+    }
+    if (op == "slerp") {
+        const quat<T> a = q_of<T>(in[0]), b = q_of<T>(in[1]);
+        const T t(in[2][0]);
+        std::vector<outputs<T>> out = {{fl(slerp(a, b, t))}};
+        if (c.ambiguity == "EitherArcAtOrthogonal") out.push_back({fl(slerp(a, negate(b), t))});
+        return out;
+    }
+    if (op == "angle_between") return single({angle_between(q_of<T>(in[0]), q_of<T>(in[1]))});
+    throw std::invalid_argument("evaluate: no reference for operation " + op);
+}
+
+template <class T>
+double to_double(const T& x) {
+    return static_cast<double>(x);  // correct rounding to nearest (mpfr_get_d / cpp_bin_float convert_to)
+}
+
+/// True when x is within a relative 10^-40 of the midpoint between two doubles
+/// but not on it (then the working-precision value cannot decide the rounding:
+/// recompute higher). A value exactly on a midpoint is the exact midpoint when
+/// the computation was exact — which, at 2325 bits, sums of products of doubles
+/// always are — and then the tie rounds to even, as the conversion does.
+template <class T>
+bool near_midpoint(const T& x, double rounded, bool exact_ties_ok) {
+    if (x == T(0) || !std::isfinite(rounded)) return false;
+    const double up = std::nextafter(rounded, std::numeric_limits<double>::infinity());
+    const double dn = std::nextafter(rounded, -std::numeric_limits<double>::infinity());
+    const T mid_up = (T(rounded) + T(up)) / T(2), mid_dn = (T(rounded) + T(dn)) / T(2);
+    if (exact_ties_ok && (x == mid_up || x == mid_dn)) return false;
+    const T tol = T(abs(x)) / pow(T(10), 40);
+    return T(abs(T(x - mid_up))) < tol || T(abs(T(x - mid_dn))) < tol;
+}
+
+/// Operations whose exact result is a polynomial or rational function of the
+/// inputs: at 2325 bits their results are exact (or a correctly rounded quotient).
+bool polynomial_op(const std::string& op) {
+    return op == "add" || op == "subtract" || op == "scale" || op == "conjugate" || op == "product" ||
+           op == "squared_norm" || op == "derivative" || op == "to_matrix";
+}
+
+template <class A, class B>
+bool certify(const std::vector<outputs<A>>& a, const std::vector<outputs<B>>& b, bool exact_ties_ok, std::string& why) {
+    if (a.size() != b.size()) return why = "backends disagree on the number of answers", false;
+    using wide = mpfr_real_t<800>;
+    const wide tol = wide(1) / pow(wide(10), certify_digits);
+    for (std::size_t k = 0; k < a.size(); ++k)
+        for (std::size_t o = 0; o < a[k].size(); ++o)
+            for (std::size_t i = 0; i < a[k][o].size(); ++i) {
+                const A& x = a[k][o][i];
+                const wide xa(x.str(0, std::ios_base::scientific)), xb(b[k][o][i].str(0, std::ios_base::scientific));
+                const double d = to_double(x);
+                if (!std::isfinite(d)) return why = "the result is not finite in double", false;
+                if (d != to_double(b[k][o][i])) return why = "backends round to different doubles", false;
+                if (xa != xb && wide(abs(wide(xa - xb))) > tol * wide(abs(xa)))
+                    return why = "backends agree to fewer than 45 digits", false;
+                if (near_midpoint(x, d, exact_ties_ok)) return why = "the value is too close to a rounding midpoint", false;
+            }
+    return true;
+}
+
+template <class T>
+answer to_answer(const outputs<T>& o) {
+    answer a;
+    for (const auto& comp : o) {
+        std::vector<double> r;
+        std::vector<std::string> e;
+        for (const T& x : comp) {
+            r.push_back(to_double(x));
+            e.push_back(x == T(0) ? std::string("0") : x.str(exact_digits - 1, std::ios_base::scientific));
+        }
+        a.rounded.push_back(std::move(r));
+        a.exact.push_back(std::move(e));
+    }
+    return a;
+}
+
+/// Evaluates at one precision: returns false with `why` when not certified.
+template <class A, class B>
+bool evaluate_at(const test_case& c, evaluation& ev, bool exact_ties_ok, std::string& why) {
+    A sa;
+    B sb;
+    std::vector<outputs<A>> ra;
+    try {
+        ra = compute<A>(c, sa);
+    } catch (const invalid_input& e) {
+        std::vector<outputs<B>> rb;
+        try {
+            rb = compute<B>(c, sb);
+        } catch (const invalid_input&) {
+            ev.res = result::invalid;
+            ev.invalid_reason = e.what();
+            return true;
+        }
+        why = "backends disagree on validity";
+        return false;
+    }
+    const std::vector<outputs<B>> rb = compute<B>(c, sb);
+    if (!certify(ra, rb, exact_ties_ok, why)) return false;
+    ev.res = ra.size() > 1 ? result::acceptable : result::valid;
+    ev.answers.clear();
+    for (const auto& o : ra) ev.answers.push_back(to_answer(o));
+    ev.scale = std::max(to_double(sa), std::numeric_limits<double>::min());
+    return true;
+}
+
+}  // namespace
+
+evaluation evaluate(const test_case& c) {
+    evaluation ev;
+    std::string why;
+    if (evaluate_at<mpfr_real, bin_real>(c, ev, false, why)) return ev;
+    ev.precision_bits = std::numeric_limits<mpfr_real_t<700>>::digits;
+    std::string why_high;
+    if (evaluate_at<mpfr_real_t<700>, bin_real_t<700>>(c, ev, polynomial_op(c.op), why_high)) return ev;
+    ev.certified = false;
+    ev.why_not = why_high;
+    return ev;
+}
+
+}  // namespace quatref::vec

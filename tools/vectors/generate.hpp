@@ -1,0 +1,42 @@
+// quatref vectors — `quatref gen`: builds the cases, evaluates and certifies
+// them, and writes one JSON file per operation family (vectors/README.md).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace quatref::vec {
+
+inline constexpr const char* generator_version = "0.1.0";
+inline constexpr int format_version = 1;
+
+struct gen_options {
+    int level = 1;                       ///< 1: the committed set; 2: bulk
+    std::uint64_t seed = 0x9E3779B97F4A7C15ull;
+    long count = 0;                      ///< random cases per operation and convention (0: the level's default)
+    int shard_index = 0, shard_count = 1;  ///< keep the cases whose index % count == index
+    std::string commit = "unknown";      ///< the generator's commit, recorded in the provenance
+    std::filesystem::path out_dir;
+    std::vector<std::string> families;   ///< empty: all
+    std::function<void(long done, long total)> progress;  ///< called as cases are evaluated
+};
+
+struct family_summary {
+    std::string family;
+    long tests = 0;
+    long uncertified = 0;  ///< cases left out because certification failed
+    std::map<std::string, long> uncertified_reasons;
+    std::filesystem::path file;
+};
+
+/// Writes <out_dir>/<family>.json for each family, atomically.
+std::vector<family_summary> generate(const gen_options& opt);
+
+/// The families, in catalogue order.
+std::vector<std::string> families();
+
+}  // namespace quatref::vec

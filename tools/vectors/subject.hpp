@@ -1,0 +1,136 @@
+// quatref vectors — subjects: the implementations `quatref check` tests.
+//
+// In process, a library joins by writing one small static adapter (after
+// kindr): a struct whose static functions map the canonical operations to the
+// library, in canonical value types, translating only argument layout:
+//
+//   struct my_adapter {
+//       static constexpr const char* name = "mylib";
+//       static std::string version() { return "1.2.3"; }
+//       static quatref::vec::convention_spec convention() { return {"hamilton", "scalar_first", "active"}; }
+//       static quatref::vec::quat_d product(const quat_d& a, const quat_d& b);   // optional
+//       static quatref::vec::quat_d normalize(const quat_d& a);                   // optional
+//       ...  (every operation of catalogue.hpp, each optional)
+//   };
+//   auto s = quatref::vec::make_static_subject<my_adapter>();
+//
+// An operation the adapter leaves out is reported as "not available", not as a
+// failure. An operation that refuses its input reports it by throwing any
+// std::exception: that is what `invalid` tests require.
+#pragma once
+
+#include "catalogue.hpp"
+
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace quatref::vec {
+
+struct quat_d { double w, x, y, z; };
+struct vec3_d { double x, y, z; };
+struct mat3_d { double m[3][3]; };  ///< row-major
+struct axis_angle_d { vec3_d axis; double angle; };
+
+struct call_result {
+    enum class status { ok, error, unsupported };
+    status st = status::ok;
+    values outputs;       ///< for ok: one vector per output of the operation
+    std::string message;  ///< for error: what the subject said
+};
+
+/// An implementation under test. Inputs and outputs in canonical order
+/// (quaternions scalar-first), whatever the subject's storage convention.
+class subject {
+public:
+    virtual ~subject() = default;
+    virtual std::string name() const = 0;
+    virtual std::string version() const = 0;
+    virtual convention_spec convention() const = 0;
+    virtual call_result call(const std::string& op, const values& inputs) = 0;
+};
+
+namespace detail {
+inline quat_d to_quat(const std::vector<double>& v) { return {v[0], v[1], v[2], v[3]}; }
+inline vec3_d to_vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+inline mat3_d to_mat3(const std::vector<double>& v) {
+    mat3_d m;
+    for (int i = 0; i < 9; ++i) m.m[i / 3][i % 3] = v[static_cast<std::size_t>(i)];
+    return m;
+}
+inline std::vector<double> flat(const quat_d& q) { return {q.w, q.x, q.y, q.z}; }
+inline std::vector<double> flat(const vec3_d& v) { return {v.x, v.y, v.z}; }
+inline std::vector<double> flat(const mat3_d& m) {
+    std::vector<double> r;
+    for (const auto& row : m.m) r.insert(r.end(), row, row + 3);
+    return r;
+}
+inline values outs(const quat_d& q) { return {flat(q)}; }
+inline values outs(const vec3_d& v) { return {flat(v)}; }
+inline values outs(const mat3_d& m) { return {flat(m)}; }
+inline values outs(double s) { return {{s}}; }
+inline values outs(const axis_angle_d& a) { return {flat(a.axis), {a.angle}}; }
+}  // namespace detail
+
+/// The subject of a static adapter A (see the top of this file).
+template <class A>
+class static_subject final : public subject {
+public:
+    std::string name() const override { return A::name; }
+    std::string version() const override { return A::version(); }
+    convention_spec convention() const override { return A::convention(); }
+
+    call_result call(const std::string& op, const values& in) override {
+        using namespace detail;
+        try {
+#define QUATREF_DISPATCH(OP, ...)                                        \
+    if (op == #OP) {                                                     \
+        if constexpr (requires { A::OP(__VA_ARGS__); })                  \
+            return {call_result::status::ok, outs(A::OP(__VA_ARGS__)), {}}; \
+        else                                                             \
+            return {call_result::status::unsupported, {}, {}};           \
+    }
+            QUATREF_DISPATCH(add, to_quat(in[0]), to_quat(in[1]))
+            QUATREF_DISPATCH(subtract, to_quat(in[0]), to_quat(in[1]))
+            QUATREF_DISPATCH(scale, in[0][0], to_quat(in[1]))
+            QUATREF_DISPATCH(conjugate, to_quat(in[0]))
+            QUATREF_DISPATCH(product, to_quat(in[0]), to_quat(in[1]))
+            QUATREF_DISPATCH(squared_norm, to_quat(in[0]))
+            QUATREF_DISPATCH(norm, to_quat(in[0]))
+            QUATREF_DISPATCH(normalize, to_quat(in[0]))
+            QUATREF_DISPATCH(inverse, to_quat(in[0]))
+            QUATREF_DISPATCH(from_axis_angle, to_vec3(in[0]), in[1][0])
+            QUATREF_DISPATCH(to_axis_angle, to_quat(in[0]))
+            QUATREF_DISPATCH(rotate, to_quat(in[0]), to_vec3(in[1]))
+            QUATREF_DISPATCH(to_matrix, to_quat(in[0]))
+            QUATREF_DISPATCH(from_matrix, to_mat3(in[0]))
+            QUATREF_DISPATCH(error_quaternion, to_quat(in[0]), to_quat(in[1]))
+            QUATREF_DISPATCH(derivative, to_quat(in[0]), to_vec3(in[1]))
+            QUATREF_DISPATCH(propagate, to_quat(in[0]), to_vec3(in[1]), in[2][0])
+            QUATREF_DISPATCH(exp, to_quat(in[0]))
+            QUATREF_DISPATCH(log, to_quat(in[0]))
+            QUATREF_DISPATCH(from_rotation_vector, to_vec3(in[0]))
+            QUATREF_DISPATCH(to_rotation_vector, to_quat(in[0]))
+            QUATREF_DISPATCH(slerp, to_quat(in[0]), to_quat(in[1]), in[2][0])
+            QUATREF_DISPATCH(angle_between, to_quat(in[0]), to_quat(in[1]))
+#undef QUATREF_DISPATCH
+        } catch (const std::exception& e) {
+            return {call_result::status::error, {}, e.what()};
+        }
+        return {call_result::status::unsupported, {}, "unknown operation " + op};
+    }
+};
+
+template <class A>
+std::unique_ptr<subject> make_static_subject() {
+    return std::make_unique<static_subject<A>>();
+}
+
+/// The built-in subjects: "reference-double" (the reference instantiated at
+/// double) and "naive" (textbook formulas). Throws std::invalid_argument for
+/// an unknown name.
+std::unique_ptr<subject> make_builtin_subject(const std::string& name);
+std::vector<std::string> builtin_subject_names();
+
+}  // namespace quatref::vec
