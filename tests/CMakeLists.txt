@@ -48,3 +48,20 @@ quatref_add_test(subjects_test LABEL unit
 add_test(NAME vectors.drift COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vectors_drift_test.sh
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors.drift PROPERTIES LABELS vectors)
+quatref_add_test(vectors_check_test LABEL vectors
+  SOURCES vectors_check_test.cpp LIBS quatref::subjects)
+target_compile_definitions(vectors_check_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The gate's exit status: 0 within budget, 1 a conformance failure, 2 a usage
+# or vector-file error.
+add_test(NAME cli.check_passes_within_budget
+  COMMAND $<TARGET_FILE:quatref_cli> check --impl reference-double --vectors ${PROJECT_SOURCE_DIR}/vectors/product.json --quiet)
+add_test(NAME cli.check_failure_exits_1
+  COMMAND sh -c "\"$0\" check --impl naive --quiet; test $? -eq 1" $<TARGET_FILE:quatref_cli>)
+add_test(NAME cli.check_bad_vectors_exits_2
+  COMMAND sh -c "printf '{}' > \"$1\"; \"$0\" check --impl naive --vectors \"$1\"; test $? -eq 2"
+    $<TARGET_FILE:quatref_cli> ${CMAKE_CURRENT_BINARY_DIR}/bad_vectors.json)
+add_test(NAME cli.check_unknown_subject_exits_2
+  COMMAND sh -c "\"$0\" check --impl nosuch; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
+set_tests_properties(cli.check_passes_within_budget cli.check_failure_exits_1 cli.check_bad_vectors_exits_2
+  cli.check_unknown_subject_exits_2 PROPERTIES LABELS cli)
