@@ -17,20 +17,20 @@ budget_info budget_for(const operation_info& op) {
         {"norm", {3, "norm"}},
         {"normalize", {4, "normalize"}},
         {"inverse", {5, "inverse"}},
-        {"from_axis_angle", {16, "from_axis_angle"}},
+        {"from_axis_angle", {10, "from_axis_angle"}},
         {"to_axis_angle", {12, "to_axis_angle"}},
-        {"rotate", {16, "rotate"}},
-        {"to_matrix", {8, "to_matrix"}},
+        {"rotate", {17, "rotate"}},
+        {"to_matrix", {13, "to_matrix"}},
         {"from_matrix", {16, "from_matrix"}},
-        {"error_quaternion", {12, "error_quaternion"}},
-        {"derivative", {4, "derivative"}},
+        {"error_quaternion", {9, "error_quaternion"}},
+        {"derivative", {3, "derivative"}},
         {"propagate", {16, "propagate"}},
         {"exp", {16, "exp"}},
-        {"log", {16, "log"}},
+        {"log", {10, "log"}},
         {"from_rotation_vector", {16, "from_rotation_vector"}},
-        {"to_rotation_vector", {16, "to_rotation_vector"}},
-        {"slerp", {32, "slerp"}},
-        {"angle_between", {16, "angle_between"}},
+        {"to_rotation_vector", {24, "to_rotation_vector"}},
+        {"slerp", {36, "slerp"}},
+        {"angle_between", {36, "angle_between"}},
     };
     return table.at(op.name);
 }
@@ -43,12 +43,13 @@ double angle_aware_budget(const operation_info& op, double base, const values& i
         for (std::size_t i = from; i < v.size(); ++i) s += static_cast<long double>(v[i]) * v[i];
         return static_cast<double>(std::sqrt(s));
     };
-    double angle = 0;
-    if (op.name == "exp") angle = len(in[0], 1);
-    else if (op.name == "from_rotation_vector") angle = len(in[0], 0);
-    else if (op.name == "propagate") angle = len(in[1], 0) * std::abs(in[2][0]);
+    double slope = 0, angle = 0;
+    if (op.name == "exp") slope = 3, angle = len(in[0], 1);
+    else if (op.name == "from_rotation_vector") slope = 3, angle = len(in[0], 0);
+    else if (op.name == "propagate") slope = 2, angle = len(in[1], 0) * std::abs(in[2][0]);
+    else if (op.name == "slerp") slope = 11, angle = std::abs(in[2][0]);  // |t|: log's error is scaled by t
     else return base;
-    return std::isfinite(angle) ? base + 2 * angle : base;
+    return std::isfinite(angle) ? base + slope * angle : base;
 }
 
 }  // namespace quatref::vec

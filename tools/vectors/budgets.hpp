@@ -22,9 +22,10 @@ budget_info budget_for(const operation_info& op);
 double non_orthogonal_budget(double base, double d);
 
 /// Operations whose answer depends on an angle computed from the inputs
-/// (|v| for exp, |r| for from_rotation_vector, |w| dt for propagate): an
-/// error of a few u relative in that angle is unavoidable, so the budget is
-/// budget + 2 * angle (vectors/README.md, "Condition-aware budgets").
+/// (|v| for exp, |r| for from_rotation_vector, |w| dt for propagate, and t
+/// for slerp, which scales log's error): an error of a few u relative in that
+/// angle is unavoidable, so the budget is budget + slope * angle with slope
+/// 3, 3, 2 and 11 (vectors/README.md, "Condition-aware budgets").
 /// Returns the budget unchanged for other operations.
 double angle_aware_budget(const operation_info& op, double base, const values& inputs);
 
