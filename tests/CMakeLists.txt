@@ -65,3 +65,5 @@ add_test(NAME cli.check_unknown_subject_exits_2
   COMMAND sh -c "\"$0\" check --impl nosuch; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
 set_tests_properties(cli.check_passes_within_budget cli.check_failure_exits_1 cli.check_bad_vectors_exits_2
   cli.check_unknown_subject_exits_2 PROPERTIES LABELS cli)
+add_test(NAME vectors.schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vectors_schema_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(vectors.schema PROPERTIES LABELS vectors)
