@@ -67,3 +67,6 @@ set_tests_properties(cli.check_passes_within_budget cli.check_failure_exits_1 cl
   cli.check_unknown_subject_exits_2 PROPERTIES LABELS cli)
 add_test(NAME vectors.schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vectors_schema_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors.schema PROPERTIES LABELS vectors)
+add_test(NAME vectors.check_exec COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_exec_test.py
+  $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_exec_scratch)
+set_tests_properties(vectors.check_exec PROPERTIES LABELS vectors TIMEOUT 300)

@@ -6,7 +6,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # vectors are byte-identical on gcc and clang.
 add_library(quatref_vectors STATIC
   vectors/catalogue.cpp vectors/numbers.cpp vectors/budgets.cpp
-  vectors/cases.cpp vectors/evaluate.cpp vectors/generate.cpp vectors/check.cpp)
+  vectors/cases.cpp vectors/evaluate.cpp vectors/generate.cpp vectors/check.cpp vectors/exec_subject.cpp)
 add_library(quatref::vectors ALIAS quatref_vectors)
 target_include_directories(quatref_vectors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vectors)
 target_compile_options(quatref_vectors PRIVATE -ffp-contract=off)

@@ -23,12 +23,14 @@ constexpr const char* usage =
     "      committed set (default --out vectors), level 2 bulk (--count random\n"
     "      cases per operation, --shard I/N keeps every N-th case from the I-th)\n"
     "\n"
-    "  check --impl NAME [--vectors PATH] [--json FILE] [--junit FILE] [--all-flags]\n"
+    "  check (--impl NAME | --exec 'COMMAND' [--convention SPEC] [--timeout S])\n"
+    "        [--vectors PATH] [--json FILE] [--junit FILE] [--all-flags] [--quiet]\n"
     "      run a subject on the vectors (default: the committed level-1 set) and\n"
     "      report, per operation and flag, tests run, passed and failed and the\n"
     "      worst, median and 99th-percentile error against the budget. Exit 0: all\n"
     "      within budget; 1: a conformance failure; 2: a usage or vector-file error.\n"
-    "      Built-in subjects: reference-double, naive\n";
+    "      Built-in subjects: reference-double, naive. --exec runs any program that\n"
+    "      speaks tools/PROTOCOL.md; SPEC e.g. hamilton,active,scalar_last\n";
 
 }  // namespace
 

@@ -182,7 +182,8 @@ std::vector<std::filesystem::path> vector_files(const std::filesystem::path& pat
     std::vector<std::filesystem::path> out;
     if (std::filesystem::is_directory(path)) {
         for (const auto& e : std::filesystem::directory_iterator(path))
-            if (e.path().extension() == ".json" && e.is_regular_file()) out.push_back(e.path());
+            if (e.path().extension() == ".json" && e.is_regular_file() && e.path().filename() != "schema.json")
+                out.push_back(e.path());
         std::sort(out.begin(), out.end());
     } else if (std::filesystem::exists(path)) {
         out.push_back(path);
@@ -304,9 +305,13 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                 double err = 0;
                 if (res == result::invalid) {
                     ok = cr.st == call_result::status::error;
-                    if (!ok) what = "accepted an input it must refuse";
+                    if (!ok)
+                        what = cr.st == call_result::status::broken ? "subject failed: " + cr.message
+                                                                    : "accepted an input it must refuse";
                 } else if (cr.st == call_result::status::error) {
                     what = "refused a valid input: " + cr.message;
+                } else if (cr.st == call_result::status::broken) {
+                    what = "subject failed: " + cr.message;
                 } else {
                     if (cr.outputs.size() != op->outputs.size()) {
                         what = "answered with the wrong number of outputs";

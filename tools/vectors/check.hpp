@@ -47,7 +47,7 @@ struct check_report {
     long run() const;
 };
 
-/// Every *.json file under `path` (or `path` itself), sorted.
+/// Every *.json file in the folder `path` but schema.json (or the file `path` itself), sorted.
 std::vector<std::filesystem::path> vector_files(const std::filesystem::path& path);
 
 /// Checks subject `s` against the files. Throws vector_file_error for a

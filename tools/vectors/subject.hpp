@@ -34,7 +34,10 @@ struct mat3_d { double m[3][3]; };  ///< row-major
 struct axis_angle_d { vec3_d axis; double angle; };
 
 struct call_result {
-    enum class status { ok, error, unsupported };
+    /// ok: answered; error: refused the input (what `invalid` tests want);
+    /// unsupported: the subject lacks the operation; broken: the subject
+    /// crashed, hung or answered garbage (always a failure).
+    enum class status { ok, error, unsupported, broken };
     status st = status::ok;
     values outputs;       ///< for ok: one vector per output of the operation
     std::string message;  ///< for error: what the subject said
