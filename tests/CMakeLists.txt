@@ -31,12 +31,13 @@ quatref_add_test(reference_strict_scalar_test LABEL unit
 
 # The command line itself: the report passes, and bad usage is a clean error.
 add_test(NAME cli.selftest_passes COMMAND quatref_cli selftest --cases 50)
+add_test(NAME cli.gate_passes COMMAND quatref_cli gate)
 # Exit status 2 exactly (not a crash, not 1 = "a check failed").
 add_test(NAME cli.unknown_command_is_usage_error
   COMMAND sh -c "\"$0\" frobnicate; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
 add_test(NAME cli.bad_option_is_usage_error
   COMMAND sh -c "\"$0\" selftest --cases; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
-set_tests_properties(cli.selftest_passes cli.unknown_command_is_usage_error cli.bad_option_is_usage_error
+set_tests_properties(cli.selftest_passes cli.gate_passes cli.unknown_command_is_usage_error cli.bad_option_is_usage_error
   PROPERTIES LABELS cli)
 
 quatref_add_test(vectors_numbers_test LABEL unit

@@ -2,6 +2,7 @@
 // their formulas are known to break and pass everywhere else; malformed vector
 // files are errors that name the file and the test; reports are well formed.
 #include <check.hpp>
+#include <expectations.hpp>
 #include <builtin_adapters.hpp>
 #include <numbers.hpp>
 
@@ -72,6 +73,21 @@ TEST(CheckBuiltinSubjects, NaiveFailsExactlyInItsKnownCategories) {
         {"from_rotation_vector", "ZeroVector"}, {"angle_between", "NearlyEqual"}, {"to_rotation_vector", "Identity"},
     };
     for (const auto& e : expected) EXPECT_TRUE(seen.count(e)) << "naive should fail " << e.first << " on " << e.second;
+}
+
+// The gate's expectations agree with the two tests above, and they can fail:
+// a failure outside the allowed categories is reported as unexpected.
+TEST(CheckBuiltinSubjects, GateExpectationsHoldAndCatchAnUnexpectedFailure) {
+    for (const expectation& e : builtin_expectations()) {
+        const check_report& r = report_of(e.subject);
+        EXPECT_TRUE(judge(e, r).as_expected) << e.subject;
+        check_report broken = r;
+        broken.failures.push_back({"f", "0000000000000000", "", {"Random"}, "product [x]: injected", ""});
+        const verdict v = judge(e, broken);
+        EXPECT_FALSE(v.as_expected) << e.subject;
+        ASSERT_EQ(v.unexpected.size(), 1u);
+        EXPECT_EQ(v.unexpected[0].id, "0000000000000000");
+    }
 }
 
 // ---- malformed files -------------------------------------------------------

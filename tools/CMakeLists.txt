@@ -6,7 +6,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # vectors are byte-identical on gcc and clang.
 add_library(quatref_vectors STATIC
   vectors/catalogue.cpp vectors/numbers.cpp vectors/budgets.cpp
-  vectors/cases.cpp vectors/evaluate.cpp vectors/generate.cpp vectors/check.cpp vectors/exec_subject.cpp)
+  vectors/cases.cpp vectors/evaluate.cpp vectors/generate.cpp vectors/check.cpp vectors/exec_subject.cpp vectors/expectations.cpp)
 add_library(quatref::vectors ALIAS quatref_vectors)
 target_include_directories(quatref_vectors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vectors)
 target_compile_options(quatref_vectors PRIVATE -ffp-contract=off)
@@ -17,7 +17,7 @@ add_library(quatref::subjects ALIAS quatref_subjects)
 target_include_directories(quatref_subjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/subjects)
 target_link_libraries(quatref_subjects PUBLIC quatref::vectors PRIVATE quatref_warnings)
 
-add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp)
+add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp)
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)
 target_compile_definitions(quatref_cli PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref_warnings)

@@ -21,5 +21,6 @@ long parse_long(const std::string& option, const std::string& text);
 int cmd_selftest(int argc, char** argv);
 int cmd_gen(int argc, char** argv);
 int cmd_check(int argc, char** argv);
+int cmd_gate(int argc, char** argv);
 
 }  // namespace quatref::cli

@@ -72,7 +72,7 @@ int cmd_gen(int argc, char** argv) {
     }
     if (!commit_given) opt.commit = source_commit();
     std::filesystem::create_directories(opt.out_dir);
-    const bool tty = isatty(fileno(stderr));
+    const bool tty = isatty(fileno(stdout)) && isatty(fileno(stderr));
     if (tty)
         opt.progress = [](long done, long total) {
             if (done % 200 == 0 || done == total) {

@@ -12,6 +12,10 @@ namespace {
 constexpr const char* usage =
     "usage: quatref <command> [options]\n"
     "\n"
+    "  gate [--vectors PATH]\n"
+    "      the main job: a short reference selftest, then every built-in subject\n"
+    "      checked on the vectors and held to its expected result (vectors/README.md)\n"
+    "\n"
     "  selftest [--seed N] [--cases N] [--verbose]\n"
     "      verify the high-precision reference against itself: identities on two\n"
     "      backends (MPFR, cpp_bin_float), exact rational cases, and the agreement\n"
@@ -77,6 +81,7 @@ int main(int argc, char** argv) {
         if (cmd == "selftest") return quatref::cli::cmd_selftest(argc - 2, argv + 2);
         if (cmd == "gen") return quatref::cli::cmd_gen(argc - 2, argv + 2);
         if (cmd == "check") return quatref::cli::cmd_check(argc - 2, argv + 2);
+        if (cmd == "gate") return quatref::cli::cmd_gate(argc - 2, argv + 2);
         std::fprintf(stderr, "quatref: unknown command '%s'\n%s", cmd.c_str(), usage);
         return 2;
     } catch (const quatref::cli::usage_error& e) {

@@ -1,0 +1,96 @@
+// `quatref gate`: the main job. Verifies the reference (a short selftest),
+// then runs the conformance check of every built-in subject on the committed
+// vectors and holds each to its expectation (vectors/expectations.cpp): the
+// reference at double and the textbook subject must fail exactly where their
+// formulas are known to break, and the Python example adapter (the text
+// protocol) must pass every operation it implements.
+#include "cli.hpp"
+
+#include <check.hpp>
+#include <exec_subject.hpp>
+#include <expectations.hpp>
+#include <self_check.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace quatref::cli {
+
+namespace {
+
+std::string failing_flags(const vec::check_report& r) {
+    std::map<std::string, long> n;
+    for (const auto& f : r.failures)
+        for (const auto& fl : f.flags) {
+            // count a failure under its specific flags; the generic ones only when alone
+            const bool generic = fl == "Random" || fl == "Structured" || fl == "NonUnit";
+            const bool has_specific = std::any_of(f.flags.begin(), f.flags.end(), [](const std::string& x) {
+                return x != "Random" && x != "Structured" && x != "NonUnit";
+            });
+            if (!generic || !has_specific) ++n[fl];
+        }
+    std::string s;
+    for (const auto& [fl, k] : n) s += (s.empty() ? "" : ", ") + fl + " " + std::to_string(k);
+    return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+int cmd_gate(int argc, char** argv) {
+    std::filesystem::path vectors = std::filesystem::path(QUATREF_SOURCE_DIR) / "vectors";
+    for (int i = 0; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--vectors") vectors = option_value(argc, argv, i);
+        else throw usage_error("unknown option " + a);
+    }
+    bool ok = true;
+
+    verify::options so;
+    so.cases = 50;
+    const auto rows = verify::run_self_check(so);
+    long passed = 0;
+    for (const auto& c : rows) passed += c.passed();
+    std::printf("reference self-verification: %ld/%zu checks passed (tools/quatref selftest for the table)\n", passed,
+                rows.size());
+    ok &= passed == static_cast<long>(rows.size());
+
+    const auto files = vec::vector_files(vectors);
+    std::printf("vectors: %zu files in %s\n\n", files.size(), vectors.string().c_str());
+    std::printf("%-18s %6s %6s %6s %5s  %-12s %s\n", "subject", "run", "pass", "fail", "n/a", "verdict", "failing flags");
+    auto line = [&](const std::string& name, const vec::check_report& r, bool good, const std::string& why) {
+        long na = 0;
+        for (const auto& [k, cells] : r.cells) na += cells.at("*").not_available;
+        std::printf("%-18s %6ld %6ld %6ld %5ld  %-12s %s\n", name.c_str(), r.run(), r.run() - r.failed(), r.failed(), na,
+                    good ? "as expected" : "UNEXPECTED", failing_flags(r).c_str());
+        std::printf("%-18s   %s\n", "", why.c_str());
+        ok &= good;
+    };
+    for (const auto& e : vec::builtin_expectations()) {
+        auto s = vec::make_builtin_subject(e.subject);
+        const vec::check_report r = vec::run_check(*s, files);
+        const vec::verdict v = vec::judge(e, r);
+        line(e.subject, r, v.as_expected, e.why);
+        for (std::size_t i = 0; i < v.unexpected.size() && i < 5; ++i)
+            std::printf("%-18s   unexpected: %s %s\n", "", v.unexpected[i].id.c_str(), v.unexpected[i].what.c_str());
+    }
+    const std::string py = "/usr/bin/python3";
+    const std::string adapter = std::string(QUATREF_SOURCE_DIR) + "/tools/adapters/python_example.py";
+    if (access(py.c_str(), X_OK) == 0) {
+        vec::exec_options eo;
+        eo.command = py + " '" + adapter + "'";
+        auto s = vec::make_exec_subject(eo);
+        const vec::check_report r = vec::run_check(*s, files);
+        line("python-example", r, r.failed() == 0, "tools/adapters/python_example.py over tools/PROTOCOL.md: must pass all it implements");
+    } else {
+        std::printf("python-example     skipped: %s not found\n", py.c_str());
+    }
+    std::printf("\ngate: %s\n", ok ? "PASSED" : "FAILED");
+    return ok ? 0 : 1;
+}
+
+}  // namespace quatref::cli
