@@ -71,3 +71,6 @@ set_tests_properties(vectors.schema PROPERTIES LABELS vectors)
 add_test(NAME vectors.check_exec COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_exec_test.py
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_exec_scratch)
 set_tests_properties(vectors.check_exec PROPERTIES LABELS vectors TIMEOUT 300)
+add_test(NAME vectors.gen_levels COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gen_levels_test.py
+  $<TARGET_FILE:quatref_cli> ${CMAKE_CURRENT_BINARY_DIR}/gen_levels_scratch)
+set_tests_properties(vectors.gen_levels PROPERTIES LABELS vectors)

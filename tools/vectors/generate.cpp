@@ -8,7 +8,17 @@
 #include <nlohmann/json.hpp>
 #include <mpfr.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
 #include <algorithm>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -86,12 +96,6 @@ std::string provenance_backends() {
            "." + std::to_string(BOOST_VERSION / 100 % 1000) + ", 201 bits (2325 bits where needed)";
 }
 
-struct group_out {
-    const operation_info* op;
-    convention_spec conv;
-    std::vector<std::string> lines;  ///< one compact JSON test per line
-};
-
 }  // namespace
 
 std::vector<std::string> families() {
@@ -101,142 +105,169 @@ std::vector<std::string> families() {
     return f;
 }
 
+namespace {
+
+/// An output file written in pieces and published atomically: the text goes
+/// to a temporary file beside the target, which replaces the target only
+/// when `commit()` succeeds; otherwise the temporary is removed.
+class streamed_file {
+public:
+    explicit streamed_file(std::filesystem::path target)
+        : target_(std::move(target)), tmp_(target_.string() + ".partial." + std::to_string(::getpid())) {
+        out_.open(tmp_, std::ios::binary | std::ios::trunc);
+        if (!out_) throw std::runtime_error(tmp_.string() + ": cannot be written");
+    }
+    ~streamed_file() {
+        if (!committed_) {
+            out_.close();
+            std::error_code ec;
+            std::filesystem::remove(tmp_, ec);
+        }
+    }
+    streamed_file& operator<<(const std::string& s) {
+        out_ << s;
+        return *this;
+    }
+    void commit() {
+        out_.flush();
+        out_.close();
+        if (!out_) throw std::runtime_error(tmp_.string() + ": write failed");
+        const int fd = ::open(tmp_.c_str(), O_RDONLY);  // the data reaches the disk before the rename
+        const bool synced = fd >= 0 && ::fsync(fd) == 0;
+        if (fd >= 0) ::close(fd);
+        if (!synced || std::rename(tmp_.c_str(), target_.c_str()) != 0)
+            throw std::runtime_error(target_.string() + ": cannot be replaced: " + std::strerror(errno));
+        committed_ = true;
+    }
+
+private:
+    std::filesystem::path target_, tmp_;
+    std::ofstream out_;
+    bool committed_ = false;
+};
+
+/// One test as a compact JSON line, or nothing when the case is left out.
+std::optional<std::string> test_line(const test_case& c, const operation_info& op, const evaluation& ev) {
+    ojson t;
+    t["id"] = test_id(canonical_content(c, op));
+    t["comment"] = c.comment;
+    t["flags"] = c.flags;
+    t["input"] = named_values(op.inputs, c.inputs, c.conv.storage);
+    if (ev.res == result::invalid) {
+        t["result"] = "invalid";
+        t["reason"] = ev.invalid_reason;
+        return t.dump();
+    }
+    if (ev.res == result::acceptable) {
+        t["result"] = "acceptable";
+        t["ambiguity"] = c.ambiguity;
+        ojson alts = ojson::array();
+        for (const answer& a : ev.answers)
+            alts.push_back({{"expected", named_values(op.outputs, a.rounded, c.conv.storage)},
+                            {"exact", named_exact(op.outputs, a.exact, c.conv.storage)}});
+        t["alternatives"] = alts;
+    } else {
+        t["result"] = "valid";
+        t["expected"] = named_values(op.outputs, ev.answers[0].rounded, c.conv.storage);
+        t["exact"] = named_exact(op.outputs, ev.answers[0].exact, c.conv.storage);
+    }
+    if (op.m == metric::normwise) t["scale"] = format_hex(ev.scale);
+    const double base = budget_for(op).budget;
+    if (op.name == "from_matrix" && std::find(c.flags.begin(), c.flags.end(), "NonOrthogonal") != c.flags.end())
+        t["budget"] = non_orthogonal_budget(base, orthogonality_defect(c.inputs[0]));
+    if (const double b = angle_aware_budget(op, base, c.inputs); b > base) t["budget"] = b;
+    return t.dump();
+}
+
+std::string hex_seed(std::uint64_t seed) {
+    std::ostringstream os;
+    os << "0x" << std::hex << seed;
+    return os.str();
+}
+
+}  // namespace
+
 std::vector<family_summary> generate(const gen_options& opt) {
     const long per_op = opt.count > 0 ? opt.count : (opt.level == 1 ? 120 : 10000);
     std::vector<family_summary> out;
-    std::vector<std::string> fams = opt.families.empty() ? families() : opt.families;
+    const std::vector<std::string> fams = opt.families.empty() ? families() : opt.families;
 
-    // Count the cases first, for the progress callback.
-    long total = 0, done = 0;
-    std::vector<std::pair<const operation_info*, std::vector<test_case>>> work;
+    // Progress counts groups' cases as they are built: one group in memory at a time.
+    long expected_total = 0, done = 0;
     for (const auto& fam : fams)
-        for (const auto& op : operations()) {
-            if (op.family != fam) continue;
-            for (const auto& [conv, n] : conventions_of(op, per_op)) {
-                const std::uint64_t seed = opt.seed ^ fnv1a64(op.name + "|" + conv.str());
-                auto cases = build_cases(op, conv, seed, n, true);
-                std::vector<test_case> kept;
-                for (std::size_t i = 0; i < cases.size(); ++i)
-                    if (static_cast<long>(i) % opt.shard_count == opt.shard_index) kept.push_back(std::move(cases[i]));
-                total += static_cast<long>(kept.size());
-                work.emplace_back(&op, std::move(kept));
-            }
-        }
+        for (const auto& op : operations())
+            if (op.family == fam)
+                for (const auto& [conv, n] : conventions_of(op, per_op)) expected_total += (7 * n) / (4 * opt.shard_count);
 
     for (const auto& fam : fams) {
         family_summary sum;
         sum.family = fam;
-        std::vector<group_out> groups;
-        std::set<std::string> used_flags, used_ambiguities;
-        for (auto& [op, cases] : work) {
-            if (op->family != fam) continue;
-            group_out g{op, cases.empty() ? convention_spec{} : cases.front().conv, {}};
-            std::set<std::string> ids;
-            for (const test_case& c : cases) {
-                const evaluation ev = evaluate(c);
-                if (opt.progress) opt.progress(++done, total);
-                if (!ev.certified) {
-                    ++sum.uncertified;
-                    ++sum.uncertified_reasons[op->name + ": " + ev.why_not];
-                    continue;
-                }
-                const std::string id = test_id(canonical_content(c, *op));
-                if (!ids.insert(id).second) continue;  // the same inputs twice: keep one
-                ojson t;
-                t["id"] = id;
-                t["comment"] = c.comment;
-                t["flags"] = c.flags;
-                t["input"] = named_values(op->inputs, c.inputs, c.conv.storage);
-                if (ev.res == result::invalid) {
-                    t["result"] = "invalid";
-                    t["reason"] = ev.invalid_reason;
-                } else {
-                    if (ev.res == result::acceptable) {
-                        t["result"] = "acceptable";
-                        t["ambiguity"] = c.ambiguity;
-                        used_ambiguities.insert(c.ambiguity);
-                        ojson alts = ojson::array();
-                        for (const answer& a : ev.answers)
-                            alts.push_back({{"expected", named_values(op->outputs, a.rounded, c.conv.storage)},
-                                            {"exact", named_exact(op->outputs, a.exact, c.conv.storage)}});
-                        t["alternatives"] = alts;
-                    } else {
-                        t["result"] = "valid";
-                        t["expected"] = named_values(op->outputs, ev.answers[0].rounded, c.conv.storage);
-                        t["exact"] = named_exact(op->outputs, ev.answers[0].exact, c.conv.storage);
-                    }
-                    if (op->m == metric::normwise) t["scale"] = format_hex(ev.scale);
-                    if (op->name == "from_matrix" &&
-                        std::find(c.flags.begin(), c.flags.end(), "NonOrthogonal") != c.flags.end())
-                        t["budget"] = non_orthogonal_budget(budget_for(*op).budget, orthogonality_defect(c.inputs[0]));
-                    if (const double b = angle_aware_budget(*op, budget_for(*op).budget, c.inputs);
-                        b > budget_for(*op).budget && ev.res != result::invalid)
-                        t["budget"] = b;
-                }
-                for (const auto& f : c.flags) used_flags.insert(f);
-                g.lines.push_back(t.dump());
-                ++sum.tests;
-            }
-            groups.push_back(std::move(g));
-        }
+        sum.file = opt.out_dir / (fam + ".json");
+        streamed_file f(sum.file);
 
-        // Assemble the file: a fixed layout, one test per line (diff-friendly).
         ojson prov;
         prov["generator"] = std::string("quatref gen ") + generator_version;
         prov["commit"] = opt.commit;
         prov["backends"] = provenance_backends();
         prov["certified_digits"] = certify_digits;
         prov["exact_digits"] = exact_digits;
-        prov["seed"] = "0x" + [&] {
-            std::ostringstream os;
-            os << std::hex << opt.seed;
-            return os.str();
-        }();
+        prov["seed"] = hex_seed(opt.seed);
         prov["level"] = opt.level;
-        if (opt.shard_count > 1)
-            prov["shard"] = std::to_string(opt.shard_index) + "/" + std::to_string(opt.shard_count);
-        prov["uncertified_cases_left_out"] = sum.uncertified;
-        if (sum.uncertified) prov["uncertified_reasons"] = sum.uncertified_reasons;
-        ojson notes = ojson::object();
-        for (const auto& f : used_flags) notes[f] = flag_notes().count(f) ? flag_notes().at(f) : "";
-        ojson amb = ojson::object();
-        for (const auto& a : used_ambiguities) amb[a] = ambiguity_notes().at(a);
+        if (opt.shard_count > 1) prov["shard"] = std::to_string(opt.shard_index) + "/" + std::to_string(opt.shard_count);
+        f << "{\n \"format\": \"quatref-vectors\",\n \"format_version\": " << std::to_string(format_version) << ",\n";
+        f << " \"family\": " << ojson(fam).dump() << ",\n \"provenance\": " << prov.dump() << ",\n \"notes\": {\n";
+        for (auto it = flag_notes().begin(); it != flag_notes().end(); ++it)
+            f << "  " << ojson(it->first).dump() << ": " << ojson(it->second).dump()
+              << (std::next(it) != flag_notes().end() ? ",\n" : "\n");
+        f << " },\n \"ambiguities\": " << ojson(ambiguity_notes()).dump() << ",\n \"groups\": [\n";
 
-        std::string s = "{\n";
-        s += " \"format\": \"quatref-vectors\",\n";
-        s += " \"format_version\": " + std::to_string(format_version) + ",\n";
-        s += " \"family\": " + ojson(fam).dump() + ",\n";
-        s += " \"provenance\": " + prov.dump() + ",\n";
-        s += " \"number_of_tests\": " + std::to_string(sum.tests) + ",\n";
-        s += " \"notes\": {\n";
-        for (auto it = notes.begin(); it != notes.end(); ++it)
-            s += "  " + ojson(it.key()).dump() + ": " + it.value().dump() + (std::next(it) != notes.end() ? ",\n" : "\n");
-        s += " },\n";
-        if (!amb.empty()) s += " \"ambiguities\": " + amb.dump() + ",\n";
-        s += " \"groups\": [\n";
-        for (std::size_t gi = 0; gi < groups.size(); ++gi) {
-            const group_out& g = groups[gi];
-            const budget_info b = budget_for(*g.op);
-            ojson head;
-            head["operation"] = g.op->name;
-            head["convention"] = {{"product", g.conv.product}, {"storage", g.conv.storage}, {"sense", g.conv.sense}};
-            head["equations"] = g.op->equations;
-            head["metric"] = name_of(g.op->m);
-            head["unit"] = g.op->m == metric::ulp ? "ulp" : "u = 2^-53";
-            head["budget"] = b.budget;
-            head["budget_derivation"] = "vectors/README.md#" + b.anchor;
-            std::string h = head.dump();
-            h.pop_back();  // reopen the object to append the tests
-            s += "  " + h + ",\"tests\": [\n";
-            for (std::size_t i = 0; i < g.lines.size(); ++i)
-                s += "   " + g.lines[i] + (i + 1 < g.lines.size() ? ",\n" : "\n");
-            s += std::string("  ]}") + (gi + 1 < groups.size() ? ",\n" : "\n");
+        bool first_group = true;
+        for (const auto& op : operations()) {
+            if (op.family != fam) continue;
+            for (const auto& [conv, n] : conventions_of(op, per_op)) {
+                const std::uint64_t seed = opt.seed ^ fnv1a64(op.name + "|" + conv.str());
+                const std::vector<test_case> cases = build_cases(op, conv, seed, n, true);
+                const budget_info b = budget_for(op);
+                ojson head;
+                head["operation"] = op.name;
+                head["convention"] = {{"product", conv.product}, {"storage", conv.storage}, {"sense", conv.sense}};
+                head["equations"] = op.equations;
+                head["metric"] = name_of(op.m);
+                head["unit"] = op.m == metric::ulp ? "ulp" : "u = 2^-53";
+                head["budget"] = b.budget;
+                head["budget_derivation"] = "vectors/README.md#" + b.anchor;
+                std::string h = head.dump();
+                h.pop_back();  // reopen the object to append the tests
+                f << (first_group ? "" : ",\n") << "  " << h << ",\"tests\": [\n";
+                first_group = false;
+                std::set<std::string> ids;
+                bool first_test = true;
+                for (std::size_t i = 0; i < cases.size(); ++i) {
+                    if (static_cast<long>(i) % opt.shard_count != opt.shard_index) continue;
+                    const test_case& c = cases[i];
+                    const evaluation ev = evaluate(c);
+                    if (opt.progress) opt.progress(++done, std::max(expected_total, done));
+                    if (!ev.certified) {
+                        ++sum.uncertified;
+                        ++sum.uncertified_reasons[op.name + ": " + ev.why_not];
+                        continue;
+                    }
+                    if (!ids.insert(test_id(canonical_content(c, op))).second) continue;  // same inputs twice
+                    f << (first_test ? "" : ",\n") << "   " << *test_line(c, op, ev);
+                    first_test = false;
+                    ++sum.tests;
+                }
+                f << (first_test ? "" : "\n") << "  ]}";
+            }
         }
-        s += " ]\n}\n";
-        sum.file = opt.out_dir / (fam + ".json");
-        write_file_atomically(sum.file, s);
+        ojson left = ojson::object();
+        for (const auto& [why, k] : sum.uncertified_reasons) left[why] = k;
+        f << "\n ],\n \"number_of_tests\": " << std::to_string(sum.tests) << ",\n \"uncertified_cases_left_out\": "
+          << std::to_string(sum.uncertified) << ",\n \"uncertified_reasons\": " << left.dump() << "\n}\n";
+        f.commit();
         out.push_back(sum);
     }
+    if (opt.progress) opt.progress(done, done);
     return out;
 }
 
