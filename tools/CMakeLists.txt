@@ -21,3 +21,11 @@ add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_che
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)
 target_compile_definitions(quatref_cli PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref_warnings)
+
+# Benchmarks (not tests): generation throughput per backend, check speed.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(quatref_vectors_bench bench/vectors_bench.cpp)
+  target_compile_definitions(quatref_vectors_bench PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(quatref_vectors_bench PRIVATE quatref::subjects benchmark::benchmark quatref_warnings)
+endif()

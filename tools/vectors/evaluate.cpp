@@ -228,6 +228,24 @@ bool evaluate_at(const test_case& c, evaluation& ev, bool exact_ties_ok, std::st
 
 }  // namespace
 
+values compute_with(backend b, const test_case& c) {
+    auto round = [](const auto& outs) {
+        values v;
+        for (const auto& o : outs[0]) {
+            std::vector<double> d;
+            for (const auto& x : o) d.push_back(to_double(x));
+            v.push_back(std::move(d));
+        }
+        return v;
+    };
+    if (b == backend::mpfr) {
+        mpfr_real s;
+        return round(compute<mpfr_real>(c, s));
+    }
+    bin_real s;
+    return round(compute<bin_real>(c, s));
+}
+
 evaluation evaluate(const test_case& c) {
     evaluation ev;
     std::string why;

@@ -34,4 +34,9 @@ inline constexpr int certify_digits = 45; ///< backends must agree to this many 
 
 evaluation evaluate(const test_case& c);
 
+/// The answer of one backend alone, at 201 bits, rounded to double, without
+/// certification (for benchmarks: what each backend costs). Throws for invalid input.
+enum class backend { mpfr, cpp_bin_float };
+values compute_with(backend b, const test_case& c);
+
 }  // namespace quatref::vec
