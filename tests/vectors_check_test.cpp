@@ -40,7 +40,7 @@ const check_report& report_of(const std::string& name) {
 TEST(CheckBuiltinSubjects, ReferenceAtDoubleFailsOnlyAtExtremeMagnitudes) {
     const check_report& r = report_of("reference-double");
     ASSERT_GT(r.run(), 5000);
-    const std::set<std::string> extreme = {"Huge", "Tiny", "Subnormal", "WideRange"};
+    const std::set<std::string> extreme = {"Huge", "Tiny", "Subnormal", "WideRange", "RandomBits"};
     std::set<std::string> failing_ops;
     for (const failure& f : r.failures) {
         EXPECT_TRUE(has_any(f.flags, extreme)) << f.id << ": " << f.what;

@@ -125,6 +125,9 @@ void quaternion_classes(builder& b, long n, bool domain, bool rotation_like,
         Q w(4);
         for (double& x : w) x = s.with_exponent(-500, 500);
         b.add(wrap(w), {"WideRange", "NonUnit"}, "components with exponents from -500 to 500");
+        Q bits(4);
+        for (double& x : bits) x = s.any_finite();
+        b.add(wrap(bits), {"RandomBits", "NonUnit"}, "components from random bit patterns: any exponent");
     }
     if (rotation_like) {
         for (int k = 10; k <= 60; k += 5) {
@@ -189,6 +192,7 @@ const std::map<std::string, std::string>& flag_notes() {
         {"Tiny", "magnitudes 2^-1000 .. 2^-900: unscaled sums of squares underflow"},
         {"Subnormal", "at least one subnormal component"},
         {"WideRange", "components with very different exponents (2^-500 .. 2^500)"},
+        {"RandomBits", "components from random 64-bit patterns (every finite double, every exponent)"},
         {"Cancellation", "the exact result is much smaller than its terms"},
         {"ShepperdBoundary", "two of Shepperd's four pivots 4 q_i^2 are equal or nearly equal"},
         {"TraceNegative", "trace of the rotation matrix < 0 (angle > 2 pi / 3): the q0 pivot is not the best"},

@@ -8,7 +8,7 @@ const std::vector<expectation>& builtin_expectations() {
     static const std::vector<expectation> e = {
         {"reference-double",
          "the plain formulas of the reference in double: sums of squares overflow and underflow",
-         {"Huge", "Tiny", "Subnormal", "WideRange"},
+         {"Huge", "Tiny", "Subnormal", "WideRange", "RandomBits"},
          {}},
         {"naive",
          "textbook formulas: trace-only matrix conversion, acos angles, unit-only formulas, 0/0 at zero "
