@@ -30,7 +30,7 @@ budget_info budget_for(const operation_info& op) {
         {"from_rotation_vector", {16, "from_rotation_vector"}},
         {"to_rotation_vector", {24, "to_rotation_vector"}},
         {"slerp", {36, "slerp"}},
-        {"angle_between", {36, "angle_between"}},
+        {"angle_between", {24, "angle_between"}},
     };
     return table.at(op.name);
 }

@@ -175,7 +175,12 @@ std::optional<std::string> test_line(const test_case& c, const operation_info& o
     const double base = budget_for(op).budget;
     if (op.name == "from_matrix" && std::find(c.flags.begin(), c.flags.end(), "NonOrthogonal") != c.flags.end())
         t["budget"] = non_orthogonal_budget(base, orthogonality_defect(c.inputs[0]));
-    if (const double b = angle_aware_budget(op, base, c.inputs); b > base) t["budget"] = b;
+    if (const double b = angle_aware_budget(op, base, c.inputs); b > base) {
+        // An angle so large that the budget exceeds 2^53 u leaves no correct digit
+        // to check: such a case says nothing and is left out.
+        if (!(b <= 0x1p53)) return std::nullopt;
+        t["budget"] = b;
+    }
     return t.dump();
 }
 
@@ -253,7 +258,13 @@ std::vector<family_summary> generate(const gen_options& opt) {
                         continue;
                     }
                     if (!ids.insert(test_id(canonical_content(c, op))).second) continue;  // same inputs twice
-                    f << (first_test ? "" : ",\n") << "   " << *test_line(c, op, ev);
+                    const std::optional<std::string> line = test_line(c, op, ev);
+                    if (!line) {
+                        ++sum.uncertified;
+                        ++sum.uncertified_reasons[op.name + ": too ill-conditioned for any correct digit in double"];
+                        continue;
+                    }
+                    f << (first_test ? "" : ",\n") << "   " << *line;
                     first_test = false;
                     ++sum.tests;
                 }
