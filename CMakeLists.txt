@@ -18,6 +18,7 @@ add_library(quatref_warnings INTERFACE)
 target_compile_options(quatref_warnings INTERFACE -Wall -Wextra $<$<BOOL:${QUATREF_WERROR}>:-Werror>)
 
 add_subdirectory(reference)
+add_subdirectory(impl)
 add_subdirectory(tools)
 
 include(CTest)

@@ -57,6 +57,13 @@ target_compile_definitions(vectors_check_test PRIVATE QUATREF_SOURCE_DIR="${PROJ
 # or vector-file error.
 add_test(NAME cli.check_passes_within_budget
   COMMAND $<TARGET_FILE:quatref_cli> check --impl reference-double --vectors ${PROJECT_SOURCE_DIR}/vectors/product.json --quiet)
+# The fast implementation passes every level-1 test (the CI gate of impl/).
+add_test(NAME vectors.fast_passes_level1 COMMAND $<TARGET_FILE:quatref_cli> check --impl fast --quiet)
+set_tests_properties(vectors.fast_passes_level1 PROPERTIES LABELS vectors)
+# impl/ shares conventions with reference/, never code.
+add_test(NAME impl.independent_of_reference
+  COMMAND sh -c "! grep -rnE '#include[[:space:]]*[<\"][^>\"]*(reference|boost)' \"$0\"" ${PROJECT_SOURCE_DIR}/impl)
+set_tests_properties(impl.independent_of_reference PROPERTIES LABELS unit)
 add_test(NAME cli.check_failure_exits_1
   COMMAND sh -c "\"$0\" check --impl naive --quiet; test $? -eq 1" $<TARGET_FILE:quatref_cli>)
 add_test(NAME cli.check_bad_vectors_exits_2

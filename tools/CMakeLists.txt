@@ -12,10 +12,11 @@ target_include_directories(quatref_vectors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ve
 target_compile_options(quatref_vectors PRIVATE -ffp-contract=off)
 target_link_libraries(quatref_vectors PUBLIC quatref::reference nlohmann_json::nlohmann_json PRIVATE quatref_warnings)
 
-add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp)
+add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp
+  subjects/fast.cpp)
 add_library(quatref::subjects ALIAS quatref_subjects)
 target_include_directories(quatref_subjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/subjects)
-target_link_libraries(quatref_subjects PUBLIC quatref::vectors PRIVATE quatref_warnings)
+target_link_libraries(quatref_subjects PUBLIC quatref::vectors PRIVATE quatref::fast quatref_warnings)
 
 add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp)
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)

@@ -15,6 +15,7 @@ struct entry {
 const entry kBuiltins[] = {
     {reference_double_adapter::name, &make_reference_double_subject},
     {naive_adapter::name, &make_naive_subject},
+    {"fast", &make_fast_subject},
 };
 
 }  // namespace

@@ -78,5 +78,7 @@ struct naive_adapter {
 /// Registration: one factory per built-in subject (used by builtin.cpp).
 std::unique_ptr<subject> make_reference_double_subject();
 std::unique_ptr<subject> make_naive_subject();
+/// quatref::fast (impl/), in fast.cpp.
+std::unique_ptr<subject> make_fast_subject();
 
 }  // namespace quatref::vec

@@ -15,8 +15,8 @@ namespace quatref::vec {
 struct expectation {
     std::string subject;
     std::string why;  ///< the formulas' known weakness, in words
-    /// A failure is allowed only if the test carries one of these flags;
-    /// empty: no failure is allowed at all.
+    /// A failure is allowed only if the test carries one of these flags.
+    /// With both sets empty no failure is allowed at all.
     std::set<std::string> may_fail_on;
     /// If non-empty: a failure is allowed only if the test carries a flag
     /// outside this set (the subject must pass inputs that only have these).

@@ -1,0 +1,315 @@
+// quatref::fast — every operation of the reference in double precision,
+// accurate at every edge: norms scaled by a power of two (no overflow from
+// 1e154 up, no underflow from 1e-154 down, subnormal components included),
+// angles from atan2 (never acos), small-angle limits through sin(x)/x written
+// out, Shepperd's method with the largest pivot after projecting onto the
+// nearest rotation, slerp on the shorter arc that honours t for nearly equal
+// inputs. Conventions: reference/CONVENTIONS.md (Hamilton product, active
+// rotation v' = q v q^-1, scalar-first). Independent of reference/: shared
+// conventions, no shared code. Equation numbers are the design document's.
+#pragma once
+
+#include "types.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace quatref::fast {
+
+namespace detail {
+
+inline bool finite(const quat& q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
+inline bool finite(const vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+[[noreturn]] inline void refuse(const char* op, const char* why) { throw invalid_input(std::string(op) + ": " + why); }
+
+inline void require_finite(const quat& q, const char* op) {
+    if (!finite(q)) refuse(op, "quaternion has a NaN or infinite component");
+}
+inline void require_finite(const vec3& v, const char* op) {
+    if (!finite(v)) refuse(op, "vector has a NaN or infinite component");
+}
+inline void require_finite(double s, const char* op) {
+    if (!std::isfinite(s)) refuse(op, "scalar is NaN or infinite");
+}
+
+/// The exponent k with max |q_i| in [2^k, 2^(k+1)); q must be finite and non-zero.
+inline int scale_exponent(double a, double b, double c, double d) {
+    const double m = std::fmax(std::fmax(std::fabs(a), std::fabs(b)), std::fmax(std::fabs(c), std::fabs(d)));
+    return std::ilogb(m);
+}
+
+/// q 2^-k with max |component| in [1, 2): exact (a power-of-two scaling), except
+/// that components more than 2^1022 below the largest may flush towards zero,
+/// where they cannot matter.
+struct scaled_quat {
+    quat s;
+    int k;
+};
+inline scaled_quat scaled(const quat& q, const char* op) {
+    require_finite(q, op);
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) refuse(op, "the zero quaternion");
+    const int k = scale_exponent(q.w, q.x, q.y, q.z);
+    return {{std::ldexp(q.w, -k), std::ldexp(q.x, -k), std::ldexp(q.y, -k), std::ldexp(q.z, -k)}, k};
+}
+
+inline double sum_sq(const quat& s) { return s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z; }
+
+/// q / |q| for a finite non-zero q, via the scaled quaternion.
+inline quat unit(const quat& q, const char* op) {
+    const quat s = scaled(q, op).s;
+    const double n = std::sqrt(sum_sq(s));
+    return {s.w / n, s.x / n, s.y / n, s.z / n};
+}
+
+/// |v| without overflow or underflow (v finite).
+inline double length(const vec3& v) {
+    const double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
+    if (m == 0) return 0;
+    const int k = std::ilogb(m);
+    const double x = std::ldexp(v.x, -k), y = std::ldexp(v.y, -k), z = std::ldexp(v.z, -k);
+    return std::ldexp(std::sqrt(x * x + y * y + z * z), k);
+}
+
+/// sin(x)/x, with its limit 1 at 0 (|x| < 2^-26: 1 - x^2/6 is exact to rounding).
+inline double sinc(double x) {
+    if (std::fabs(x) < 0x1p-26) return 1 - x * x / 6;
+    return std::sin(x) / x;
+}
+
+/// The unit axis of q's vector part and the angle atan2(|v|, w) in [0, pi],
+/// for a finite q. The vector is scaled on its own (its components may be
+/// 2^1000 below w's) and the angle's two arguments by their common exponent,
+/// so neither the squares nor the quotient under- or overflow.
+struct polar_form {
+    vec3 axis;     ///< (1, 0, 0) when v = 0
+    double angle;  ///< atan2(|v|, w)
+};
+inline polar_form polar(const quat& q) {
+    const double mv = std::fmax(std::fmax(std::fabs(q.x), std::fabs(q.y)), std::fabs(q.z));
+    if (mv == 0) return {{1, 0, 0}, std::atan2(0.0, q.w)};
+    const int kv = std::ilogb(mv);
+    const vec3 s = {std::ldexp(q.x, -kv), std::ldexp(q.y, -kv), std::ldexp(q.z, -kv)};
+    const double vn = std::sqrt(s.x * s.x + s.y * s.y + s.z * s.z);
+    const int k = std::ilogb(std::fmax(mv, std::fabs(q.w)));
+    return {{s.x / vn, s.y / vn, s.z / vn}, std::atan2(std::ldexp(vn, kv - k), std::ldexp(q.w, -k))};
+}
+
+inline quat canonical(const quat& q) {
+    const double first = q.w != 0 ? q.w : q.x != 0 ? q.x : q.y != 0 ? q.y : q.z;
+    return first < 0 ? quat{-q.w, -q.x, -q.y, -q.z} : q;
+}
+
+inline double det(const mat3& a) {
+    const auto& m = a.m;
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+}  // namespace detail
+
+// ---- eq. 4, 8: the linear operations (no domain) ---------------------------
+inline quat add(const quat& a, const quat& b) { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline quat subtract(const quat& a, const quat& b) { return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline quat scale(double s, const quat& a) { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
+inline quat conjugate(const quat& a) { return {a.w, -a.x, -a.y, -a.z}; }
+
+// ---- eqs. 5, 6: products ------------------------------------------------------
+/// Hamilton product a (.) b, eq. 5.
+inline quat product(const quat& a, const quat& b) {
+    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+/// Shuster product a (x) b = b (.) a, eq. 6.
+inline quat shuster_product(const quat& a, const quat& b) { return product(b, a); }
+
+// ---- eqs. 9-11: norms and inverse ---------------------------------------------
+/// |q|^2 (eq. 11): the sum of squares, scaled so that no square overflows or
+/// underflows before the (single) final scaling.
+inline double squared_norm(const quat& q) {
+    if (!detail::finite(q)) return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;  // NaN/inf propagate
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return 0;
+    const int k = detail::scale_exponent(q.w, q.x, q.y, q.z);
+    const quat s = {std::ldexp(q.w, -k), std::ldexp(q.x, -k), std::ldexp(q.y, -k), std::ldexp(q.z, -k)};
+    return std::ldexp(detail::sum_sq(s), 2 * k);
+}
+/// |q| (eq. 10), without overflow or underflow.
+inline double norm(const quat& q) {
+    if (!detail::finite(q)) return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return 0;
+    const int k = detail::scale_exponent(q.w, q.x, q.y, q.z);
+    const quat s = {std::ldexp(q.w, -k), std::ldexp(q.x, -k), std::ldexp(q.y, -k), std::ldexp(q.z, -k)};
+    return std::ldexp(std::sqrt(detail::sum_sq(s)), k);
+}
+/// q / |q|; the zero quaternion and non-finite input are refused.
+inline quat normalize(const quat& q) { return detail::unit(q, "normalize"); }
+/// q* / |q|^2 (eq. 9); zero and non-finite refused.
+inline quat inverse(const quat& q) {
+    const auto [s, k] = detail::scaled(q, "inverse");
+    const double n2 = detail::sum_sq(s);
+    // q^-1 = s* / (|s|^2 2^k): divide first (no overflow), then one power-of-two scaling.
+    return {std::ldexp(s.w / n2, -k), std::ldexp(-s.x / n2, -k), std::ldexp(-s.y / n2, -k), std::ldexp(-s.z / n2, -k)};
+}
+
+// ---- eq. 14: axis-angle ---------------------------------------------------------
+/// [cos(a/2), sin(a/2) n/|n|] (eq. 14); any non-zero finite axis.
+inline quat from_axis_angle(const vec3& axis, double angle) {
+    detail::require_finite(axis, "from_axis_angle");
+    detail::require_finite(angle, "from_axis_angle");
+    if (axis.x == 0 && axis.y == 0 && axis.z == 0) detail::refuse("from_axis_angle", "zero axis");
+    const double m = std::fmax(std::fmax(std::fabs(axis.x), std::fabs(axis.y)), std::fabs(axis.z));
+    const int k = std::ilogb(m);
+    const vec3 a = {std::ldexp(axis.x, -k), std::ldexp(axis.y, -k), std::ldexp(axis.z, -k)};
+    const double len = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+    const double h = angle / 2, s = std::sin(h) / len;
+    return {std::cos(h), s * a.x, s * a.y, s * a.z};
+}
+/// Angle in [0, pi] as 2 atan2(|v|, |w|); axis of the canonical sign; (1, 0, 0) at angle 0.
+inline axis_angle to_axis_angle(const quat& q) {
+    detail::scaled(q, "to_axis_angle");  // refuses zero and non-finite input
+    const detail::polar_form p = detail::polar(detail::canonical(q));
+    return {p.axis, 2 * p.angle};
+}
+
+// ---- eqs. 17-20: rotation operator and matrices -------------------------------
+/// q v q^-1 (eq. 18) for any non-zero q: v + w t + u x t, t = 2 u x v, with
+/// u = q/|q|; v scaled by a power of two so that subnormal and huge vectors
+/// keep their precision.
+inline vec3 rotate(const quat& q, const vec3& v) {
+    const quat u = detail::unit(q, "rotate");
+    detail::require_finite(v, "rotate");
+    const double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
+    if (m == 0) return v;
+    const int k = std::ilogb(m);
+    const vec3 s = {std::ldexp(v.x, -k), std::ldexp(v.y, -k), std::ldexp(v.z, -k)};
+    const vec3 t = {2 * (u.y * s.z - u.z * s.y), 2 * (u.z * s.x - u.x * s.z), 2 * (u.x * s.y - u.y * s.x)};
+    const vec3 r = {s.x + u.w * t.x + (u.y * t.z - u.z * t.y), s.y + u.w * t.y + (u.z * t.x - u.x * t.z),
+                    s.z + u.w * t.z + (u.x * t.y - u.y * t.x)};
+    return {std::ldexp(r.x, k), std::ldexp(r.y, k), std::ldexp(r.z, k)};
+}
+/// The passive rotation q^-1 v q = A(q) v.
+inline vec3 rotate_passive(const quat& q, const vec3& v) { return rotate(conjugate(q), v); }
+
+/// The active matrix R(q/|q|) = ((w^2 - |v|^2) I + 2 w [v x] + 2 v v^T) / |q|^2
+/// (eq. 20 with the active sign), from the scaled quaternion.
+inline mat3 to_matrix(const quat& q) {
+    const quat s = detail::scaled(q, "to_matrix").s;
+    const double n2 = detail::sum_sq(s);
+    const double w = s.w, x = s.x, y = s.y, z = s.z;
+    mat3 r;
+    r.m[0][0] = (w * w + x * x - y * y - z * z) / n2;
+    r.m[0][1] = 2 * (x * y - w * z) / n2;
+    r.m[0][2] = 2 * (x * z + w * y) / n2;
+    r.m[1][0] = 2 * (x * y + w * z) / n2;
+    r.m[1][1] = (w * w - x * x + y * y - z * z) / n2;
+    r.m[1][2] = 2 * (y * z - w * x) / n2;
+    r.m[2][0] = 2 * (x * z - w * y) / n2;
+    r.m[2][1] = 2 * (y * z + w * x) / n2;
+    r.m[2][2] = (w * w - x * x - y * y + z * z) / n2;
+    return r;
+}
+/// The passive (attitude) matrix A = R^T, eq. 19 (corrected).
+inline mat3 to_matrix_passive(const quat& q) { return to_matrix(conjugate(q)); }
+
+// ---- eqs. 21-22: matrix to quaternion ----------------------------------------
+/// The unit quaternion (canonical sign) of the rotation nearest to the active
+/// matrix m: m is projected onto the rotations (polar decomposition by
+/// Newton's iteration with determinant scaling) unless it already is one to
+/// rounding, then Shepperd's method with the largest of the four pivots.
+/// det m < 0 (a reflection) and det m = 0 are refused.
+mat3 nearest_rotation(const mat3& m);
+quat from_matrix(const mat3& m);
+inline quat from_matrix_passive(const mat3& a) {
+    mat3 t;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) t.m[i][j] = a.m[j][i];
+    return from_matrix(t);
+}
+
+// ---- eq. 23: error quaternion ---------------------------------------------------
+/// q (.) qd^-1 (eq. 23 read with the Hamilton product).
+inline quat error_quaternion(const quat& q, const quat& q_desired) {
+    detail::require_finite(q, "error_quaternion");
+    return product(q, inverse(q_desired));
+}
+
+// ---- eqs. 24-27: kinematics -------------------------------------------------------
+/// q' = 1/2 q (.) [0, w] (eqs. 24, 25).
+inline quat derivative(const quat& q, const vec3& w) {
+    const quat d = product(q, quat{0, w.x, w.y, w.z});
+    return {d.w / 2, d.x / 2, d.y / 2, d.z / 2};
+}
+/// q (.) [cos(|w| dt/2), sin(|w| dt/2) w/|w|] (eqs. 26-27, corrected), with the
+/// limit at w = 0 and no cancellation for tiny rates: sin(h)/|w| = dt/2 sinc(h).
+inline quat propagate(const quat& q, const vec3& w, double dt) {
+    detail::require_finite(q, "propagate");
+    detail::require_finite(w, "propagate");
+    detail::require_finite(dt, "propagate");
+    const double h = detail::length(w) * dt / 2;
+    const double f = dt / 2 * detail::sinc(h);
+    return product(q, quat{std::cos(h), f * w.x, f * w.y, f * w.z});
+}
+
+// ---- beyond the document: exp, log, rotation vectors, slerp, angles -----------
+/// e^w [cos|v|, sin|v| v/|v|].
+inline quat exp(const quat& a) {
+    const double vn = detail::length({a.x, a.y, a.z});
+    const double e = std::exp(a.w), f = e * detail::sinc(vn);
+    return {e * std::cos(vn), f * a.x, f * a.y, f * a.z};
+}
+/// [ln|q|, atan2(|v|, w) v/|v|]; zero and non-finite refused.
+inline quat log(const quat& q) {
+    const auto [s, k] = detail::scaled(q, "log");
+    const double n2 = detail::sum_sq(s);
+    // Near |q| = 1 (|k| <= 1 keeps the squares in range): ln|q| = log1p(|q|^2 - 1)/2,
+    // where |q|^2 - 1 is exact when |q|^2 is in [1/2, 2] (Sterbenz). Elsewhere
+    // ln|q| = ln|s| + k ln 2, which has no cancellation there.
+    double ln_q;
+    if (k >= -1 && k <= 1) {
+        const double n2q = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+        ln_q = std::log1p(n2q - 1) / 2;
+    } else {
+        ln_q = std::log(n2) / 2 + k * 0.693147180559945309417232121458176568;
+    }
+    // The vector part atan2(|v|, w) v/|v|; for a negative real q, pi (1, 0, 0).
+    const detail::polar_form p = detail::polar(q);
+    return {ln_q, p.angle * p.axis.x, p.angle * p.axis.y, p.angle * p.axis.z};
+}
+/// exp([0, r/2]).
+inline quat from_rotation_vector(const vec3& r) {
+    detail::require_finite(r, "from_rotation_vector");
+    const double h = detail::length(r) / 2, f = detail::sinc(h) / 2;
+    return {std::cos(h), f * r.x, f * r.y, f * r.z};
+}
+/// 2 vec(log(canonical(q/|q|))): |r| in [0, pi].
+inline vec3 to_rotation_vector(const quat& q) {
+    detail::scaled(q, "to_rotation_vector");  // refuses zero and non-finite input
+    const detail::polar_form p = detail::polar(detail::canonical(q));
+    const double a = 2 * p.angle;
+    return {a * p.axis.x, a * p.axis.y, a * p.axis.z};
+}
+/// The shorter arc from a to b, a (.) (a^-1 (.) b)^t, any real t; inputs normalised.
+inline quat slerp(const quat& a, const quat& b, double t) {
+    detail::require_finite(t, "slerp");
+    const quat p = detail::unit(a, "slerp");
+    quat r = detail::unit(b, "slerp");
+    if (p.w * r.w + p.x * r.x + p.y * r.y + p.z * r.z < 0) r = {-r.w, -r.x, -r.y, -r.z};
+    const quat d = product(conjugate(p), r);
+    const double vn = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    if (vn == 0) return p;
+    const double half = std::atan2(vn, d.w), th = t * half;
+    const double f = std::sin(th) / vn;
+    return product(p, quat{std::cos(th), f * d.x, f * d.y, f * d.z});
+}
+/// The angle in [0, pi] of a^-1 (.) b, double cover folded.
+inline double angle_between(const quat& a, const quat& b) {
+    const quat d = product(conjugate(detail::unit(a, "angle_between")), detail::unit(b, "angle_between"));
+    return 2 * std::atan2(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), std::fabs(d.w));
+}
+
+/// The library's version.
+const char* version();
+
+}  // namespace quatref::fast

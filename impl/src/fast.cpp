@@ -1,0 +1,107 @@
+// quatref::fast — the compiled part: matrix to quaternion (projection onto
+// the rotations, then Shepperd), and the version.
+#include <quatref/fast/operations.hpp>
+
+#include <cmath>
+
+namespace quatref::fast {
+
+namespace {
+
+mat3 transpose(const mat3& a) {
+    mat3 t;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) t.m[i][j] = a.m[j][i];
+    return t;
+}
+
+/// max |(M^T M - I)_ij|: how far M is from orthogonal.
+double orthogonality_defect(const mat3& a) {
+    double worst = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            double e = i == j ? -1.0 : 0.0;
+            for (int k = 0; k < 3; ++k) e += a.m[k][i] * a.m[k][j];
+            worst = std::fmax(worst, std::fabs(e));
+        }
+    return worst;
+}
+
+/// (a^-1)^T by the adjugate: the cofactor matrix divided by det.
+mat3 inverse_transpose(const mat3& a, double d) {
+    const auto& m = a.m;
+    mat3 c;
+    c.m[0][0] = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) / d;
+    c.m[0][1] = (m[1][2] * m[2][0] - m[1][0] * m[2][2]) / d;
+    c.m[0][2] = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) / d;
+    c.m[1][0] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / d;
+    c.m[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / d;
+    c.m[1][2] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / d;
+    c.m[2][0] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / d;
+    c.m[2][1] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / d;
+    c.m[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / d;
+    return c;
+}
+
+}  // namespace
+
+mat3 nearest_rotation(const mat3& m) {
+    for (const auto& row : m.m)
+        for (double e : row)
+            if (!std::isfinite(e)) detail::refuse("from_matrix", "matrix has a NaN or infinite entry");
+    const double d0 = detail::det(m);
+    if (d0 < 0) detail::refuse("from_matrix", "det < 0: a reflection, not a rotation");
+    if (d0 == 0 || !std::isnormal(d0)) detail::refuse("from_matrix", "det = 0: a singular matrix has no nearest rotation");
+    // A rounded rotation matrix is within a few u of orthogonal: nothing to do.
+    if (orthogonality_defect(m) <= 0x1p-49) return m;
+    // Newton's iteration for the orthogonal polar factor, X <- (g X + (g X)^-T / g) / 2,
+    // with Higham's determinant scaling g = |det X|^(-1/3); quadratic once close.
+    mat3 x = m;
+    for (int it = 0; it < 60; ++it) {
+        const double d = detail::det(x);
+        const double g = 1 / std::cbrt(std::fabs(d));
+        const mat3 c = inverse_transpose(x, d);
+        mat3 next;
+        double change = 0;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                next.m[i][j] = (g * x.m[i][j] + c.m[i][j] / g) / 2;
+                change = std::fmax(change, std::fabs(next.m[i][j] - x.m[i][j]));
+            }
+        x = next;
+        if (change <= 0x1p-40) {  // one more step takes it to rounding level
+            const mat3 c2 = inverse_transpose(x, detail::det(x));
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) x.m[i][j] = (x.m[i][j] + c2.m[i][j]) / 2;
+            return x;
+        }
+    }
+    return x;
+}
+
+quat from_matrix(const mat3& m) {
+    // Shepperd (eqs. 21-22, corrected) on the passive matrix A = R^T: the largest
+    // of 4 q_i^2 = 1 + tr A, 1 - tr A + 2 A_ii as pivot, the positive root.
+    const mat3 a = transpose(nearest_rotation(m));
+    const auto& Q = a.m;
+    const double tr = Q[0][0] + Q[1][1] + Q[2][2];
+    const double d[4] = {1 + tr, 1 - tr + 2 * Q[0][0], 1 - tr + 2 * Q[1][1], 1 - tr + 2 * Q[2][2]};
+    int p = 0;
+    for (int i = 1; i < 4; ++i)
+        if (d[i] > d[p]) p = i;
+    const double qp = std::sqrt(d[p]) / 2, f = 4 * qp;
+    const double f01 = Q[1][2] - Q[2][1], f02 = Q[2][0] - Q[0][2], f03 = Q[0][1] - Q[1][0];
+    const double f23 = Q[1][2] + Q[2][1], f31 = Q[2][0] + Q[0][2], f12 = Q[0][1] + Q[1][0];
+    quat q;
+    switch (p) {
+        case 0: q = {qp, f01 / f, f02 / f, f03 / f}; break;
+        case 1: q = {f01 / f, qp, f12 / f, f31 / f}; break;
+        case 2: q = {f02 / f, f12 / f, qp, f23 / f}; break;
+        default: q = {f03 / f, f31 / f, f23 / f, qp}; break;
+    }
+    return detail::canonical(detail::unit(q, "from_matrix"));
+}
+
+const char* version() { return "quatref::fast 0.1.0 (scalar)"; }
+
+}  // namespace quatref::fast
