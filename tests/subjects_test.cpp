@@ -70,7 +70,7 @@ double angle_about_z(const std::vector<double>& q) { return 2 * std::atan2(q[3],
 // ---- the registry ------------------------------------------------------------
 
 TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
-    EXPECT_EQ(builtin_subject_names(), (std::vector<std::string>{"reference-double", "naive"}));
+    EXPECT_EQ(builtin_subject_names(), (std::vector<std::string>{"reference-double", "naive", "fast"}));
     for (const auto& n : builtin_subject_names()) {
         const auto s = make_builtin_subject(n);
         ASSERT_NE(s, nullptr);

@@ -34,7 +34,7 @@ int cmd_check(int argc, char** argv) {
         else throw usage_error("unknown option " + a);
     }
     if (impl.empty() == exec.empty())
-        throw usage_error("check needs exactly one of --impl NAME (built-in: reference-double, naive) or --exec 'COMMAND'");
+        throw usage_error("check needs exactly one of --impl NAME (built-in: reference-double, naive, fast) or --exec 'COMMAND'");
     if (!convention.empty() && exec.empty()) throw usage_error("--convention is for --exec subjects");
     std::unique_ptr<vec::subject> s;
     try {

@@ -33,7 +33,7 @@ constexpr const char* usage =
     "      report, per operation and flag, tests run, passed and failed and the\n"
     "      worst, median and 99th-percentile error against the budget. Exit 0: all\n"
     "      within budget; 1: a conformance failure; 2: a usage or vector-file error.\n"
-    "      Built-in subjects: reference-double, naive. --exec runs any program that\n"
+    "      Built-in subjects: reference-double, naive, fast. --exec runs any program that\n"
     "      speaks tools/PROTOCOL.md; SPEC e.g. hamilton,active,scalar_last\n";
 
 }  // namespace
