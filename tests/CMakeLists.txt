@@ -81,3 +81,8 @@ set_tests_properties(vectors.check_exec PROPERTIES LABELS vectors TIMEOUT 300)
 add_test(NAME vectors.gen_levels COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gen_levels_test.py
   $<TARGET_FILE:quatref_cli> ${CMAKE_CURRENT_BINARY_DIR}/gen_levels_scratch)
 set_tests_properties(vectors.gen_levels PROPERTIES LABELS vectors)
+# The Gappa proofs of the polynomial budgets (vectors/proofs/).
+add_test(NAME vectors.gappa_proofs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gappa_proofs_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(vectors.gappa_proofs PROPERTIES LABELS vectors TIMEOUT 900)
+add_test(NAME vectors.budgets_match_proofs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/budgets_match_proofs_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(vectors.budgets_match_proofs PROPERTIES LABELS vectors)
