@@ -69,10 +69,12 @@ constexpr double kInverseUlp = 5;
 constexpr double kFromAxisAngleU = 10;
 // to_axis_angle: axis 3.5u, angle 2 atan2(|v|, |w|) 8.8u; normwise, scale 1.
 constexpr double kToAxisAngleU = 12;
-// rotate: q^-1 5u + 8u + 4u from the two products; normwise, scale |v|.
-constexpr double kRotateU = 17;
-// to_matrix: diagonal entry 4u + 2u + u, 1/|q|^2 5u, the product u; scale 1.
-constexpr double kToMatrixU = 13;
+// rotate: q^-1 5u per component, the first product 6.6u |q||v|, the second
+// 3-4u: < 15u (machine-checked in vectors/proofs: 14.67u); normwise, scale |v|.
+constexpr double kRotateU = 15;
+// to_matrix: diagonal entry 4u + 2u + u, 1/|q|^2 5u, the product u, the shared
+// squares counted once: 12u (machine-checked: 11.05u diagonal); scale 1.
+constexpr double kToMatrixU = 12;
 // from_matrix: polar factor 3u per entry, Shepperd 4u, normalisation 4u:
 // quaternion within 8u, its rotation 16u (rotation metric).
 constexpr double kFromMatrixU = 16;
@@ -97,9 +99,9 @@ double from_rotation_vector_budget(double r) { return 16 + 3 * r; }          // 
 // ||R^T E||_F / sqrt 2). Rounding an exact rotation matrix to doubles (e = u/2,
 // ||E||_F <= 1.5u) costs 1.06u: we add 2u.
 constexpr double kMatrixRoundingU = 2;
-// Round trip through to_matrix: its entries are within 13u (normwise, scale 1),
-// so ||E||_F <= 39u and the rotation moves by <= 39u / sqrt 2 = 27.6u: 28u.
-constexpr double kToMatrixPropagatedU = 28;
+// Round trip through to_matrix: its entries are within 12u (normwise, scale 1),
+// so ||E||_F <= 36u and the rotation moves by <= 36u / sqrt 2 = 25.5u: 26u.
+constexpr double kToMatrixPropagatedU = 26;
 
 // ---- long-double reference arithmetic ------------------------------------------
 struct lq {
@@ -230,13 +232,17 @@ double rel_u(double c, ld x) {
     if (!std::isfinite(c)) return kInf;
     return static_cast<double>(std::fabs(c - x) / std::fabs(x) / u);
 }
+bool finite(const quat& q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
+bool finite(const vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 double normwise_u(const quat& c, const lq& x, ld scale) {
-    if (!fq::detail::finite(c)) return kInf;
+    if (!finite(c)) return kInf;
     const ld e = std::max({std::fabs(c.w - x.w), std::fabs(c.x - x.x), std::fabs(c.y - x.y), std::fabs(c.z - x.z)});
     return static_cast<double>(e / (u * scale));
 }
 double normwise_u(const vec3& c, const lv& x, ld scale) {
-    if (!fq::detail::finite(c)) return kInf;
+    if (!finite(c)) return kInf;
     const ld e = std::max({std::fabs(c.x - x.x), std::fabs(c.y - x.y), std::fabs(c.z - x.z)});
     return static_cast<double>(e / (u * scale));
 }
@@ -252,7 +258,7 @@ double normwise_u(const mat3& c, const lm& x, ld scale) {
 /// max(angle(c, x), | |c| - 1 |) / u, angle = 2 atan2(|vec(x* c)|, |scalar(x* c)|)
 /// (double cover folded); x need not be unit.
 double rotation_u(const quat& c, const lq& x) {
-    if (!fq::detail::finite(c)) return kInf;
+    if (!finite(c)) return kInf;
     const lq d = mul(conj(unit(x)), L(c));
     const ld angle = 2 * std::atan2(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), std::fabs(d.w));
     return static_cast<double>(std::max(angle, std::fabs(norm(L(c)) - 1)) / u);
@@ -531,6 +537,8 @@ TEST(Norm, DecimalHugeAndTinyWithinTheirDerivedBound) {
     // Two non-zero components: two squares (u/2 each), one sum (u/2), sqrt
     // (halves: u/2, plus its own u/2): relative error <= u, and a relative
     // error u is below 1 ulp. So 1 ulp against the exact norm of the inputs.
+    // (A subnormal result adds the last rounding, 0.5 ulp, to a relative error
+    // that is then far below an ulp: still <= 1 ulp.)
     const quat cases[] = {{3e300, 4e300, 0, 0}, {1e308, 1e308, 0, 0}, {0, 0, 3e-300, -4e-300},
                           {0, 1e-310, 0, 2e-310}, {1e-160, 0, 0, 1e-160}};
     for (const quat& q : cases) {
@@ -1021,12 +1029,34 @@ TEST(Propagate, ModerateStepsWithinBudget) {
     }
 }
 
+TEST(Propagate, HugeRatesAndTinyRatesOverLongSteps) {
+    // |w| of (1e200, 1e200, 0) overflows if squared unscaled, of (3e-300, 0,
+    // 4e-300) underflows; with dt chosen so that |w| dt is moderate the step is
+    // an ordinary rotation. Budget 16 + 2 |w| dt u, normwise, scale |q|.
+    struct Case {
+        quat q;
+        vec3 w;
+        double dt;
+    };
+    const Case cases[] = {
+        {{1, 0, 0, 0}, {1e200, 1e200, 0}, 1e-200},   {{0.5, -0.5, 0.5, 0.5}, {3e-300, 0, 4e-300}, 1e300},
+        {{0, 0.6, 0, 0.8}, {-1e307, 2e307, 2e307}, 1e-307}, {{1, 2, 3, 4}, {0, kDenormMin, 0}, 1e300},
+    };
+    for (const Case& c : cases) {
+        const ld wn = norm(L(c.w)), h = wn * c.dt / 2, f = std::sin(h) / wn;
+        const lq x = mul(L(c.q), lq{std::cos(h), f * c.w.x, f * c.w.y, f * c.w.z});
+        EXPECT_LE(normwise_u(fq::propagate(c.q, c.w, c.dt), x, norm(L(c.q))),
+                  propagate_budget(static_cast<double>(wn * c.dt)))
+            << str(c.q) << " " << str(c.w) << " " << c.dt;
+    }
+}
+
 // ================================================================================
 // Rotation operator and matrices.
 // ================================================================================
 
 TEST(Rotate, ExtremeMagnitudes) {
-    // R(q/|q|) v; budget 17u normwise, scale |v|.
+    // R(q/|q|) v; budget 15u normwise, scale |v|.
     struct Case {
         quat q;
         vec3 v;
@@ -1044,14 +1074,14 @@ TEST(Rotate, ExtremeMagnitudes) {
         const lv x = mul(matrix(L(c.q)), L(c.v));
         const ld vn = norm(L(c.v));
         // Subnormal results also carry the final rounding to the subnormal grid
-        // (half its spacing, 2^-1075), which u |v| cannot express.
+        // (half its spacing, 2^-1075), which 15u |v| cannot express.
         const ld tol = kRotateU * u * vn + 0x1p-1075L;
         EXPECT_LE(std::fabs(r.x - x.x), tol) << str(c.q) << " " << str(c.v) << " -> " << str(r);
         EXPECT_LE(std::fabs(r.y - x.y), tol) << str(c.q) << " " << str(c.v) << " -> " << str(r);
         EXPECT_LE(std::fabs(r.z - x.z), tol) << str(c.q) << " " << str(c.v) << " -> " << str(r);
     }
     // Subnormal vector, quarter turn about z: (3, 4, 0) 2^-1074 -> (-4, 3, 0) 2^-1074.
-    // The error before the last rounding is below 17u |v| << 2^-1075, so the
+    // The error before the last rounding is below 15u |v| << 2^-1075, so the
     // grid point is hit exactly.
     const vec3 s = fq::rotate({1, 0, 0, 1}, {3 * kDenormMin, 4 * kDenormMin, 0});
     EXPECT_EQ(s.x, -4 * kDenormMin);
@@ -1065,7 +1095,7 @@ TEST(Rotate, ExtremeMagnitudes) {
 }
 
 TEST(ToMatrix, ExtremeMagnitudes) {
-    // Budget 13u normwise, scale 1, against R(q/|q|).
+    // Budget 12u normwise, scale 1, against R(q/|q|).
     const quat cases[] = {{0x1.8p1001, 0, 0, 0x1p1002}, {0, 3 * kDenormMin, 4 * kDenormMin, 0}, {1e-300, 1e-300, 1e-300, 1e-300},
                           {1e308, 1e308, -1e308, 1e308}, {1e-160, 0, 2e-160, 0},                  {1e300, 1e-300, 0, 0}};
     for (const quat& q : cases) EXPECT_LE(normwise_u(fq::to_matrix(q), matrix(L(q)), 1), kToMatrixU) << str(q);
@@ -1191,8 +1221,8 @@ TEST(FromMatrix, NearAndExactlyPi) {
 }
 
 TEST(FromMatrix, RoundTripOfRandomQuaternions) {
-    // from_matrix(to_matrix(q)) = canonical(q/|q|): to_matrix's 13u per entry
-    // turns the nearest rotation by <= 28u, from_matrix adds 16u: 44u.
+    // from_matrix(to_matrix(q)) = canonical(q/|q|): to_matrix's 12u per entry
+    // turns the nearest rotation by <= 26u, from_matrix adds 16u: 42u.
     SplitMix64 rng{quatref::test::test_seed()};
     int pivots[4] = {0, 0, 0, 0};
     for (int n = 0; n < 4000; ++n) {
@@ -1203,8 +1233,8 @@ TEST(FromMatrix, RoundTripOfRandomQuaternions) {
         ++pivots[std::max_element(a, a + 4) - a];
         const quat c = fq::from_matrix(fq::to_matrix(q));
         ASSERT_LE(rotation_u(c, x), kToMatrixPropagatedU + kFromMatrixU) << str(q) << " -> " << str(c);
-        if (std::fabs(x.w) > 1e-12L) {  // otherwise the sign of w is not determined by a 44u-accurate result
-            ASSERT_GT(c.w, 0) << str(q) << " -> " << str(c);
+        if (std::fabs(x.w) > 1e-12L) {  // otherwise the sign of w is not determined by a 42u-accurate result
+            ASSERT_GT(c.w, 0) << str(q) << " -> " << str(c);  // (|w| > 1e-12 >> 42u)
             ASSERT_GT(dot(L(c), x), 0) << str(q);
         }
     }
@@ -1258,9 +1288,12 @@ TEST(FromMatrix, PerturbedRotationGivesTheNearestRotation) {
     //    symmetric positive definite commuting with it (scale sqrt(1 + e^2
     //    |k|^2) across k, 1 along k), so the factor is R Rot(k, atan(e|k|)).
     // M computed in long double and rounded (entries <= 1 + O(e)): 16u + 2u.
-    // Below the projection threshold (tiny e), README's NonOrthogonal budget
-    // 16 + d/u applies, d = ||M^T M - I||_F (a method may skip the projection
-    // when d is at rounding level); we add the 2u of rounding M.
+    // README's NonOrthogonal budget is 16 + d/u, d = ||M^T M - I||_F, which
+    // also admits a method that does not project. The plan asks for the
+    // nearest rotation, so the d/u term is granted only while d < 2^-40 (at
+    // most 2^13 u: M is then a rotation up to accumulated rounding, where a
+    // method may treat it as one); beyond that the nearest rotation itself is
+    // required within 16u + 2u — still within the README's budget.
     const lm sym = {{{1, 2, -1}, {2, -3, 0.5L}, {-1, 0.5L, 2}}};
     const lv k{1, -2, 3};
     const lm kx = {{{0, -k.z, k.y}, {k.z, 0, -k.x}, {-k.y, k.x, 0}}};
@@ -1329,14 +1362,14 @@ TEST(Passive, AgreeWithTransposesAndConjugates) {
         const quat q = ldexp(rng.in_ball(), static_cast<int>(rng.next() % 1201) - 600);
         const vec3 v = rng.vector();
         const lm a = transpose(matrix(L(q)));  // A(q) = R(q)^T = R(q*)
-        // to_matrix_passive = R^T: 13u (as to_matrix).
+        // to_matrix_passive = R^T: 12u (as to_matrix).
         EXPECT_LE(normwise_u(fq::to_matrix_passive(q), a, 1), kToMatrixU) << str(q);
-        // rotate_passive = q^-1 v q = A v: 17u |v|.
+        // rotate_passive = q^-1 v q = A v: 15u |v|.
         EXPECT_LE(normwise_u(fq::rotate_passive(q, v), mul(a, L(v)), norm(L(v))), kRotateU) << str(q);
-        // Undoing the active rotation: two rotations, 17u each against |v| (the
-        // first result's length is |v| within 17u): 34u.
+        // Undoing the active rotation: two rotations, 15u each against |v| (the
+        // first result's length is |v| within 15u): 30u.
         EXPECT_LE(normwise_u(fq::rotate_passive(q, fq::rotate(q, v)), L(v), norm(L(v))), 2 * kRotateU) << str(q);
-        // from_matrix_passive(A(q)) = canonical(q/|q|): 28u + 16u as the round trip.
+        // from_matrix_passive(A(q)) = canonical(q/|q|): 26u + 16u as the round trip.
         expect_from_matrix(fq::to_matrix_passive(q), L(q), kToMatrixPropagatedU + kFromMatrixU,
                            "passive round trip " + str(q), fq::from_matrix_passive);
         // from_matrix_passive(M) is the quaternion of M^T read actively.

@@ -193,6 +193,8 @@ const std::map<std::string, std::string>& flag_notes() {
         {"Subnormal", "at least one subnormal component"},
         {"WideRange", "components with very different exponents (2^-500 .. 2^500)"},
         {"RandomBits", "components from random 64-bit patterns (every finite double, every exponent)"},
+        {"AngleBelowHalf", "a rotation angle (or the angle between two rotations) below 1/2 rad: acos loses digits "
+                           "there as 1/sin(angle/2)"},
         {"Cancellation", "the exact result is much smaller than its terms"},
         {"ShepperdBoundary", "two of Shepperd's four pivots 4 q_i^2 are equal or nearly equal"},
         {"TraceNegative", "trace of the rotation matrix < 0 (angle > 2 pi / 3): the q0 pivot is not the best"},
@@ -511,6 +513,31 @@ std::vector<test_case> build_cases(const operation_info& op, const convention_sp
         if (non_unit && std::find(c.flags.begin(), c.flags.end(), "NonUnit") == c.flags.end())
             c.flags.push_back("NonUnit");
     }
+    // A rotation angle below 1/2 rad is where acos(w) (or acos of a dot product)
+    // loses digits, as 1/sin(angle/2): flag it wherever such an angle is read.
+    const bool reads_angle = name == "to_axis_angle" || name == "to_rotation_vector" || name == "log" ||
+                             name == "angle_between" || name == "slerp";
+    if (reads_angle)
+        for (auto& c : out) {
+            auto has = [&](const char* f) { return std::find(c.flags.begin(), c.flags.end(), f) != c.flags.end(); };
+            if (has("NonFinite") || has("ZeroQuaternion") || has("NearIdentity") || has("NearlyEqual")) continue;
+            mp cw(0), vn2(0), n2(0);
+            if (name == "angle_between" || name == "slerp") {  // the relative rotation a^-1 b
+                const auto& a = c.inputs[0];
+                const auto& q = c.inputs[1];
+                const quatref::ref::quat<mp> am{mp(a[0]), mp(a[1]), mp(a[2]), mp(a[3])},
+                    bm{mp(q[0]), mp(q[1]), mp(q[2]), mp(q[3])};
+                const auto d = quatref::ref::hamilton(quatref::ref::conjugate(am), bm);
+                cw = d.w, vn2 = d.x * d.x + d.y * d.y + d.z * d.z;
+            } else {
+                const auto& q = c.inputs[0];
+                cw = mp(q[0]), vn2 = mp(q[1]) * mp(q[1]) + mp(q[2]) * mp(q[2]) + mp(q[3]) * mp(q[3]);
+            }
+            n2 = cw * cw + vn2;
+            if (!isfinite(n2) || n2 == 0 || vn2 == 0) continue;
+            const mp angle = mp(2) * atan2(sqrt(vn2), mp(abs(cw)));
+            if (angle < mp(1) / mp(2)) c.flags.push_back("AngleBelowHalf");
+        }
     if (name == "to_axis_angle" || name == "to_rotation_vector")
         for (auto& c : out) {
             const auto& q = c.inputs[0];

@@ -193,7 +193,7 @@ std::string hex_seed(std::uint64_t seed) {
 }  // namespace
 
 std::vector<family_summary> generate(const gen_options& opt) {
-    const long per_op = opt.count > 0 ? opt.count : (opt.level == 1 ? 120 : 10000);
+    const long per_op = opt.count > 0 ? opt.count : (opt.level == 1 ? 150 : 10000);
     std::vector<family_summary> out;
     const std::vector<std::string> fams = opt.families.empty() ? families() : opt.families;
 
