@@ -86,3 +86,4 @@ add_test(NAME vectors.gappa_proofs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gappa_pro
 set_tests_properties(vectors.gappa_proofs PROPERTIES LABELS vectors TIMEOUT 900)
 add_test(NAME vectors.budgets_match_proofs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/budgets_match_proofs_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors.budgets_match_proofs PROPERTIES LABELS vectors)
+quatref_add_test(fast_edge_test LABEL unit SOURCES fast_edge_test.cpp LIBS quatref::fast)

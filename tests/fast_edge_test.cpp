@@ -1687,8 +1687,10 @@ TEST(FromMatrixPassive, RefusesInItsOwnName) {
 
 TEST(Exp, NonFiniteInputIsRefused) {
     // CONVENTIONS.md section 12 lists exp among the operations that refuse NaN
-    // and infinity (types.hpp: every operation with a domain; exp is not one
-    // of the polynomial operations listed there as domain-free).
+    // and infinity (types.hpp and impl/README.md: every operation with a
+    // domain; exp is not among the polynomial operations listed there as
+    // domain-free). The level-1 vectors have no non-finite exp case, so this
+    // is checked here only.
     for (const quat& q : kNonFiniteQ) EXPECT_TRUE(refuses([&] { return fq::exp(q); }, "exp")) << str(q);
 }
 

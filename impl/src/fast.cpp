@@ -43,15 +43,25 @@ mat3 inverse_transpose(const mat3& a, double d) {
     return c;
 }
 
-}  // namespace
-
-mat3 nearest_rotation(const mat3& m) {
-    for (const auto& row : m.m)
-        for (double e : row)
-            if (!std::isfinite(e)) detail::refuse("from_matrix", "matrix has a NaN or infinite entry");
+/// The nearest rotation of m, refusing in the name of `op`.
+mat3 nearest_rotation_as(const mat3& m_in, const char* op) {
+    double big = 0;
+    for (const auto& row : m_in.m)
+        for (double e : row) {
+            if (!std::isfinite(e)) detail::refuse(op, "matrix has a NaN or infinite entry");
+            big = std::fmax(big, std::fabs(e));
+        }
+    if (big == 0) detail::refuse(op, "det = 0: a singular matrix has no nearest rotation");
+    // The polar factor does not depend on a positive scale: a matrix of extreme
+    // magnitude is scaled by a power of two (exact) so that the determinant
+    // neither overflows nor underflows.
+    const int k = (big > 0x1p300 || big < 0x1p-300) ? std::ilogb(big) : 0;  // rotations stay untouched
+    mat3 m;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m.m[i][j] = std::ldexp(m_in.m[i][j], -k);
     const double d0 = detail::det(m);
-    if (d0 < 0) detail::refuse("from_matrix", "det < 0: a reflection, not a rotation");
-    if (d0 == 0 || !std::isnormal(d0)) detail::refuse("from_matrix", "det = 0: a singular matrix has no nearest rotation");
+    if (d0 < 0) detail::refuse(op, "det < 0: a reflection, not a rotation");
+    if (d0 == 0) detail::refuse(op, "det = 0: a singular matrix has no nearest rotation");
     // A rounded rotation matrix is within a few u of orthogonal: nothing to do.
     if (orthogonality_defect(m) <= 0x1p-49) return m;
     // Newton's iteration for the orthogonal polar factor, X <- (g X + (g X)^-T / g) / 2,
@@ -79,10 +89,11 @@ mat3 nearest_rotation(const mat3& m) {
     return x;
 }
 
-quat from_matrix(const mat3& m) {
-    // Shepperd (eqs. 21-22, corrected) on the passive matrix A = R^T: the largest
-    // of 4 q_i^2 = 1 + tr A, 1 - tr A + 2 A_ii as pivot, the positive root.
-    const mat3 a = transpose(nearest_rotation(m));
+/// Shepperd (eqs. 21-22, corrected) on the passive matrix A = R^T of the
+/// nearest rotation: the largest of 4 q_i^2 = 1 + tr A, 1 - tr A + 2 A_ii as
+/// pivot, the positive root.
+quat shepperd_of_nearest(const mat3& m, const char* op) {
+    const mat3 a = transpose(nearest_rotation_as(m, op));
     const auto& Q = a.m;
     const double tr = Q[0][0] + Q[1][1] + Q[2][2];
     const double d[4] = {1 + tr, 1 - tr + 2 * Q[0][0], 1 - tr + 2 * Q[1][1], 1 - tr + 2 * Q[2][2]};
@@ -99,8 +110,14 @@ quat from_matrix(const mat3& m) {
         case 2: q = {f02 / f, f12 / f, qp, f23 / f}; break;
         default: q = {f03 / f, f31 / f, f23 / f, qp}; break;
     }
-    return detail::canonical(detail::unit(q, "from_matrix"));
+    return detail::canonical(detail::unit(q, op));
 }
+
+}  // namespace
+
+mat3 nearest_rotation(const mat3& m) { return nearest_rotation_as(m, "nearest_rotation"); }
+quat from_matrix(const mat3& m) { return shepperd_of_nearest(m, "from_matrix"); }
+quat from_matrix_passive(const mat3& a) { return shepperd_of_nearest(transpose(a), "from_matrix_passive"); }
 
 const char* version() { return "quatref::fast 0.1.0 (scalar)"; }
 

@@ -221,18 +221,17 @@ inline mat3 to_matrix_passive(const quat& q) { return to_matrix(conjugate(q)); }
 /// det m < 0 (a reflection) and det m = 0 are refused.
 mat3 nearest_rotation(const mat3& m);
 quat from_matrix(const mat3& m);
-inline quat from_matrix_passive(const mat3& a) {
-    mat3 t;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) t.m[i][j] = a.m[j][i];
-    return from_matrix(t);
-}
+quat from_matrix_passive(const mat3& a);
 
 // ---- eq. 23: error quaternion ---------------------------------------------------
 /// q (.) qd^-1 (eq. 23 read with the Hamilton product).
 inline quat error_quaternion(const quat& q, const quat& q_desired) {
     detail::require_finite(q, "error_quaternion");
-    return product(q, inverse(q_desired));
+    try {
+        return product(q, inverse(q_desired));
+    } catch (const invalid_input& e) {
+        throw invalid_input(std::string("error_quaternion: ") + e.what());
+    }
 }
 
 // ---- eqs. 24-27: kinematics -------------------------------------------------------
@@ -255,6 +254,7 @@ inline quat propagate(const quat& q, const vec3& w, double dt) {
 // ---- beyond the document: exp, log, rotation vectors, slerp, angles -----------
 /// e^w [cos|v|, sin|v| v/|v|].
 inline quat exp(const quat& a) {
+    detail::require_finite(a, "exp");
     const double vn = detail::length({a.x, a.y, a.z});
     const double e = std::exp(a.w), f = e * detail::sinc(vn);
     return {e * std::cos(vn), f * a.x, f * a.y, f * a.z};
@@ -297,7 +297,7 @@ inline quat slerp(const quat& a, const quat& b, double t) {
     quat r = detail::unit(b, "slerp");
     if (p.w * r.w + p.x * r.x + p.y * r.y + p.z * r.z < 0) r = {-r.w, -r.x, -r.y, -r.z};
     const quat d = product(conjugate(p), r);
-    const double vn = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    const double vn = detail::length({d.x, d.y, d.z});  // scaled: inputs 1e-170 apart still count
     if (vn == 0) return p;
     const double half = std::atan2(vn, d.w), th = t * half;
     const double f = std::sin(th) / vn;
@@ -306,7 +306,7 @@ inline quat slerp(const quat& a, const quat& b, double t) {
 /// The angle in [0, pi] of a^-1 (.) b, double cover folded.
 inline double angle_between(const quat& a, const quat& b) {
     const quat d = product(conjugate(detail::unit(a, "angle_between")), detail::unit(b, "angle_between"));
-    return 2 * std::atan2(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), std::fabs(d.w));
+    return 2 * std::atan2(detail::length({d.x, d.y, d.z}), std::fabs(d.w));
 }
 
 /// The library's version.
