@@ -116,7 +116,42 @@ quat shepperd_of_nearest(const mat3& m, const char* op) {
 }  // namespace
 
 mat3 nearest_rotation(const mat3& m) { return nearest_rotation_as(m, "nearest_rotation"); }
-quat from_matrix(const mat3& m) { return shepperd_of_nearest(m, "from_matrix"); }
+/// Shepperd on m itself; the caller checks that the answer is unit.
+quat shepperd_direct(const mat3& r) {
+    // On the active matrix R = A^T: 4 q0 qi from R[k][j] - R[j][k], pairs from sums.
+    const auto& Q = r.m;
+    const double tr = Q[0][0] + Q[1][1] + Q[2][2];
+    const double d[4] = {1 + tr, 1 - tr + 2 * Q[0][0], 1 - tr + 2 * Q[1][1], 1 - tr + 2 * Q[2][2]};
+    int p = 0;
+    for (int i = 1; i < 4; ++i)
+        if (d[i] > d[p]) p = i;
+    const double qp = std::sqrt(d[p]) / 2, f = 1 / (4 * qp);
+    const double f01 = Q[2][1] - Q[1][2], f02 = Q[0][2] - Q[2][0], f03 = Q[1][0] - Q[0][1];
+    const double f23 = Q[1][2] + Q[2][1], f31 = Q[2][0] + Q[0][2], f12 = Q[0][1] + Q[1][0];
+    switch (p) {
+        case 0: return {qp, f01 * f, f02 * f, f03 * f};
+        case 1: return {f01 * f, qp, f12 * f, f31 * f};
+        case 2: return {f02 * f, f12 * f, qp, f23 * f};
+        default: return {f03 * f, f31 * f, f23 * f, qp};
+    }
+}
+
+quat from_matrix(const mat3& m) {
+    // Fast path: a proper matrix whose Shepperd answer is unit to 2^-45 is a rotation
+    // to rounding (up to an error the NonOrthogonal budget allows); anything else —
+    // non-finite, extreme scale, reflection, singular, visibly non-orthogonal — goes
+    // through the projection, which also refuses what must be refused.
+    const double d = detail::det(m);
+    if (d >= 0.5 && d <= 2) {
+        const quat q = shepperd_direct(m);
+        const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+        if (std::fabs(n2 - 1) <= 0x1p-45) {
+            const double n = std::sqrt(n2);
+            return detail::canonical({q.w / n, q.x / n, q.y / n, q.z / n});
+        }
+    }
+    return shepperd_of_nearest(m, "from_matrix");
+}
 quat from_matrix_passive(const mat3& a) { return shepperd_of_nearest(transpose(a), "from_matrix_passive"); }
 
 const char* version() { return "quatref::fast 0.1.0 (scalar)"; }

@@ -57,8 +57,20 @@ inline scaled_quat scaled(const quat& q, const char* op) {
 
 inline double sum_sq(const quat& s) { return s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z; }
 
-/// q / |q| for a finite non-zero q, via the scaled quaternion.
+/// The fast path's range for a sum of squares: no square can have overflowed,
+/// and any square that underflowed is negligible against the sum. NaN and
+/// infinity fail the test, and so does 0: those take the careful path, which
+/// refuses them.
+inline bool safe_sum_of_squares(double n2) { return n2 >= 0x1p-900 && n2 <= 0x1p900; }
+
+/// q / |q| for a finite non-zero q: directly when the squares are safe, else
+/// via the scaled quaternion (same error bound: the scaling is exact).
 inline quat unit(const quat& q, const char* op) {
+    const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    if (safe_sum_of_squares(n2)) {
+        const double n = std::sqrt(n2);
+        return {q.w / n, q.x / n, q.y / n, q.z / n};
+    }
     const quat s = scaled(q, op).s;
     const double n = std::sqrt(sum_sq(s));
     return {s.w / n, s.x / n, s.y / n, s.z / n};
@@ -179,6 +191,14 @@ inline axis_angle to_axis_angle(const quat& q) {
 /// keep their precision.
 inline vec3 rotate(const quat& q, const vec3& v) {
     const quat u = detail::unit(q, "rotate");
+    // Fast path: |v| in [2^-900, 2^900] (no product underflows to lose digits, no
+    // intermediate can overflow); NaN and infinity fail the test and are refused below.
+    const double av = std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z);
+    if (av >= 0x1p-900 && av <= 0x1p900) {
+        const vec3 t = {2 * (u.y * v.z - u.z * v.y), 2 * (u.z * v.x - u.x * v.z), 2 * (u.x * v.y - u.y * v.x)};
+        return {v.x + u.w * t.x + (u.y * t.z - u.z * t.y), v.y + u.w * t.y + (u.z * t.x - u.x * t.z),
+                v.z + u.w * t.z + (u.x * t.y - u.y * t.x)};
+    }
     detail::require_finite(v, "rotate");
     const double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
     if (m == 0) return v;
@@ -195,8 +215,9 @@ inline vec3 rotate_passive(const quat& q, const vec3& v) { return rotate(conjuga
 /// The active matrix R(q/|q|) = ((w^2 - |v|^2) I + 2 w [v x] + 2 v v^T) / |q|^2
 /// (eq. 20 with the active sign), from the scaled quaternion.
 inline mat3 to_matrix(const quat& q) {
-    const quat s = detail::scaled(q, "to_matrix").s;
-    const double n2 = detail::sum_sq(s);
+    const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    const quat s = detail::safe_sum_of_squares(q2) ? q : detail::scaled(q, "to_matrix").s;
+    const double n2 = detail::safe_sum_of_squares(q2) ? q2 : detail::sum_sq(s);
     const double w = s.w, x = s.x, y = s.y, z = s.z;
     mat3 r;
     r.m[0][0] = (w * w + x * x - y * y - z * z) / n2;
