@@ -76,6 +76,18 @@ inline quat unit(const quat& q, const char* op) {
     return {s.w / n, s.x / n, s.y / n, s.z / n};
 }
 
+/// As unit(), with one division and four multiplications (one more rounding
+/// per component, u): for the operations whose budget has the room (rotate,
+/// slerp, angle_between), not for normalize's 4-ulp budget.
+inline quat unit_by_reciprocal(const quat& q, const char* op) {
+    const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    if (safe_sum_of_squares(n2)) {
+        const double r = 1 / std::sqrt(n2);
+        return {q.w * r, q.x * r, q.y * r, q.z * r};
+    }
+    return unit(q, op);
+}
+
 /// |v| without overflow or underflow (v finite).
 inline double length(const vec3& v) {
     const double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
@@ -190,7 +202,7 @@ inline axis_angle to_axis_angle(const quat& q) {
 /// u = q/|q|; v scaled by a power of two so that subnormal and huge vectors
 /// keep their precision.
 inline vec3 rotate(const quat& q, const vec3& v) {
-    const quat u = detail::unit(q, "rotate");
+    const quat u = detail::unit_by_reciprocal(q, "rotate");
     // Fast path: |v| in [2^-900, 2^900] (no product underflows to lose digits, no
     // intermediate can overflow); NaN and infinity fail the test and are refused below.
     const double av = std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z);
@@ -314,8 +326,8 @@ inline vec3 to_rotation_vector(const quat& q) {
 /// The shorter arc from a to b, a (.) (a^-1 (.) b)^t, any real t; inputs normalised.
 inline quat slerp(const quat& a, const quat& b, double t) {
     detail::require_finite(t, "slerp");
-    const quat p = detail::unit(a, "slerp");
-    quat r = detail::unit(b, "slerp");
+    const quat p = detail::unit_by_reciprocal(a, "slerp");
+    quat r = detail::unit_by_reciprocal(b, "slerp");
     if (p.w * r.w + p.x * r.x + p.y * r.y + p.z * r.z < 0) r = {-r.w, -r.x, -r.y, -r.z};
     const quat d = product(conjugate(p), r);
     const double vn = detail::length({d.x, d.y, d.z});  // scaled: inputs 1e-170 apart still count
@@ -326,7 +338,8 @@ inline quat slerp(const quat& a, const quat& b, double t) {
 }
 /// The angle in [0, pi] of a^-1 (.) b, double cover folded.
 inline double angle_between(const quat& a, const quat& b) {
-    const quat d = product(conjugate(detail::unit(a, "angle_between")), detail::unit(b, "angle_between"));
+    const quat d = product(conjugate(detail::unit_by_reciprocal(a, "angle_between")),
+                           detail::unit_by_reciprocal(b, "angle_between"));
     return 2 * std::atan2(detail::length({d.x, d.y, d.z}), std::fabs(d.w));
 }
 
