@@ -141,8 +141,6 @@ bool matches(const operation_info& op, const convention_spec& group, const conve
     return group.storage == subj.storage;
 }
 
-std::string inputs_text(const json& input) { return input.dump(); }
-
 void record(cell& c, double err, const std::string& id, const std::string& inputs) {
     c.errors.push_back(err);
     if (c.errors.size() == 1 || err > c.worst) {
@@ -290,6 +288,7 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                 }
 
                 const call_result cr = s.call(opname, inputs);
+                const std::string inputs_text = input_j.dump();  // once per test, for witnesses and failures
                 std::vector<cell*> targets = {&rep.cells[key]["*"]};
                 for (const auto& f : flags) targets.push_back(&rep.cells[key][f]);
                 for (cell* c : targets) {
@@ -331,10 +330,10 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                     ++c->run;
                     ok ? ++c->passed : ++c->failed;
                     if (res != result::invalid && cr.st == call_result::status::ok && cr.outputs.size() == op->outputs.size())
-                        record(*c, err, id, inputs_text(input_j));
+                        record(*c, err, id, inputs_text);
                 }
                 if (!ok)
-                    rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text(input_j)});
+                    rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text});
             }
         }
     }

@@ -38,13 +38,6 @@ template <class T> std::vector<T> fl(const mat3<T>& m) {
     return r;
 }
 
-template <class T>
-T max_abs(const std::vector<T>& v) {
-    T m(0);
-    for (const T& x : v) m = std::max(m, T(abs(x)));
-    return m;
-}
-
 /// Every answer of the case (one, or the alternatives of an ambiguity) and
 /// the normwise scale. Throws invalid_input when the reference refuses.
 template <class T>

@@ -48,11 +48,15 @@ struct scaled_quat {
     quat s;
     int k;
 };
+/// The scaling itself, for a finite non-zero q (the caller has checked).
+inline scaled_quat scaled_unchecked(const quat& q) {
+    const int k = scale_exponent(q.w, q.x, q.y, q.z);
+    return {{std::ldexp(q.w, -k), std::ldexp(q.x, -k), std::ldexp(q.y, -k), std::ldexp(q.z, -k)}, k};
+}
 inline scaled_quat scaled(const quat& q, const char* op) {
     require_finite(q, op);
     if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) refuse(op, "the zero quaternion");
-    const int k = scale_exponent(q.w, q.x, q.y, q.z);
-    return {{std::ldexp(q.w, -k), std::ldexp(q.x, -k), std::ldexp(q.y, -k), std::ldexp(q.z, -k)}, k};
+    return scaled_unchecked(q);
 }
 
 inline double sum_sq(const quat& s) { return s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z; }
@@ -155,16 +159,14 @@ inline quat shuster_product(const quat& a, const quat& b) { return product(b, a)
 inline double squared_norm(const quat& q) {
     if (!detail::finite(q)) return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;  // NaN/inf propagate
     if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return 0;
-    const int k = detail::scale_exponent(q.w, q.x, q.y, q.z);
-    const quat s = {std::ldexp(q.w, -k), std::ldexp(q.x, -k), std::ldexp(q.y, -k), std::ldexp(q.z, -k)};
+    const auto [s, k] = detail::scaled_unchecked(q);
     return std::ldexp(detail::sum_sq(s), 2 * k);
 }
 /// |q| (eq. 10), without overflow or underflow.
 inline double norm(const quat& q) {
     if (!detail::finite(q)) return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
     if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return 0;
-    const int k = detail::scale_exponent(q.w, q.x, q.y, q.z);
-    const quat s = {std::ldexp(q.w, -k), std::ldexp(q.x, -k), std::ldexp(q.y, -k), std::ldexp(q.z, -k)};
+    const auto [s, k] = detail::scaled_unchecked(q);
     return std::ldexp(std::sqrt(detail::sum_sq(s)), k);
 }
 /// q / |q|; the zero quaternion and non-finite input are refused.
