@@ -1,7 +1,16 @@
 # quatref::fast — the double-precision implementation. Independent of
 # reference/ (no include, no shared code), no Boost.
-add_library(quatref_fast STATIC src/fast.cpp)
+add_library(quatref_fast STATIC src/fast.cpp src/batch/dispatch.cpp src/batch/portable.cpp)
 add_library(quatref::fast ALIAS quatref_fast)
+# The batch kernels (src/batch/): one translation unit per ISA, chosen at run
+# time; the library itself stays baseline (any x86-64). -ffp-contract=off:
+# fused multiply-adds only where the kernels ask for them (pack.hpp).
+set_source_files_properties(src/batch/portable.cpp src/batch/dispatch.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(quatref_fast PRIVATE src/batch/avx2.cpp src/batch/avx512.cpp)
+  set_source_files_properties(src/batch/avx2.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-ffp-contract=off")
+  set_source_files_properties(src/batch/avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-ffp-contract=off")
+endif()
 target_include_directories(quatref_fast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(quatref_fast PUBLIC cxx_std_20)
 target_link_libraries(quatref_fast PRIVATE quatref_warnings)

@@ -1,0 +1,110 @@
+// quatref::fast batch — the SIMD layer: a pack of W doubles (a GCC/Clang
+// vector extension, so + - * / and comparisons are plain operators) and the
+// few operations that need the instruction set: square root, an exact fused
+// multiply-add, "any lane" of a mask. The kernels (kernels.hpp) are written
+// once against this interface; each ISA translation unit includes them with
+// its own W (after Eigen's arch-specific functors: the generic code is the
+// specification, the specialisation only swaps instructions).
+//
+// Compiled with -ffp-contract=off: no multiply-add is fused behind our back;
+// where one is wanted, mul_add() says so, so that the error analysis is of
+// the code as written.
+//
+// ODR: this header and kernels.hpp are included by translation units compiled
+// for different instruction sets. Everything here has internal linkage (an
+// unnamed namespace) so that no AVX-512 copy of an inline function can be
+// picked by the linker for the portable path.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+#ifndef QUATREF_BATCH_WIDTH
+#error "define QUATREF_BATCH_WIDTH (2, 4 or 8) before including pack.hpp"
+#endif
+
+namespace quatref::fast::batch::QUATREF_BATCH_NS {
+namespace {
+
+constexpr int W = QUATREF_BATCH_WIDTH;
+typedef double pack __attribute__((vector_size(8 * W)));
+typedef std::int64_t mask __attribute__((vector_size(8 * W)));  ///< lanes all-ones (true) or zero
+
+inline pack load(const double* p) {
+    pack v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+inline void store(double* p, pack v) { std::memcpy(p, &v, sizeof v); }
+inline pack broadcast(double s) { return pack{} + s; }
+
+inline pack sqrt(pack v) {
+#if defined(__AVX512F__) && QUATREF_BATCH_WIDTH == 8
+    return (pack)_mm512_maskz_sqrt_pd(0xFF, (__m512d)v);  // maskz: gcc 12 warns on the unmasked form
+#elif defined(__AVX__) && QUATREF_BATCH_WIDTH == 4
+    return (pack)_mm256_sqrt_pd((__m256d)v);
+#elif defined(__SSE2__) && QUATREF_BATCH_WIDTH == 2
+    return (pack)_mm_sqrt_pd((__m128d)v);
+#else
+    pack r;
+    for (int i = 0; i < W; ++i) r[i] = __builtin_sqrt(v[i]);
+    return r;
+#endif
+}
+
+/// a * b + c: fused (one rounding) where the ISA has FMA, else two roundings.
+/// Error analyses must use the two-rounding bound unless they are for the
+/// FMA paths only.
+inline pack mul_add(pack a, pack b, pack c) {
+#if defined(__AVX512F__) && QUATREF_BATCH_WIDTH == 8
+    return (pack)_mm512_fmadd_pd((__m512d)a, (__m512d)b, (__m512d)c);
+#elif defined(__FMA__) && QUATREF_BATCH_WIDTH == 4
+    return (pack)_mm256_fmadd_pd((__m256d)a, (__m256d)b, (__m256d)c);
+#else
+    return a * b + c;
+#endif
+}
+
+/// The error-free product: p + e == a * b exactly (unless it under- or
+/// overflows): with FMA e = fma(a, b, -p); without, Dekker's product with
+/// Veltkamp's splitting (valid for |a|, |b| below 2^996).
+inline void two_product(pack a, pack b, pack& p, pack& e) {
+    p = a * b;
+#if (defined(__AVX512F__) && QUATREF_BATCH_WIDTH == 8)
+    e = (pack)_mm512_fmsub_pd((__m512d)a, (__m512d)b, (__m512d)p);
+#elif defined(__FMA__) && QUATREF_BATCH_WIDTH == 4
+    e = (pack)_mm256_fmsub_pd((__m256d)a, (__m256d)b, (__m256d)p);
+#else
+    const pack split = broadcast(134217729.0);  // 2^27 + 1
+    const pack ca = split * a, cb = split * b;
+    const pack ah = ca - (ca - a), al = a - ah;
+    const pack bh = cb - (cb - b), bl = b - bh;
+    e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+#endif
+}
+
+/// The error-free sum: s + e == a + b exactly (Knuth's TwoSum).
+inline void two_sum(pack a, pack b, pack& s, pack& e) {
+    s = a + b;
+    const pack bb = s - a;
+    e = (a - (s - bb)) + (b - bb);
+}
+
+/// Whether every lane of m is true.
+inline bool all(mask m) {
+    std::int64_t r = -1;
+    for (int i = 0; i < W; ++i) r &= m[i];
+    return r != 0;
+}
+/// Lane-wise m ? a : b.
+inline pack select(mask m, pack a, pack b) {
+    return (pack)(((mask)a & m) | ((mask)b & ~m));
+}
+
+}  // namespace
+}  // namespace quatref::fast::batch::QUATREF_BATCH_NS
