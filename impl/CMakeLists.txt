@@ -23,4 +23,13 @@ if(benchmark_FOUND AND Eigen3_FOUND AND GLM_INCLUDE_DIR)
   add_executable(quatref_fast_bench bench/fast_bench.cpp)
   target_include_directories(quatref_fast_bench SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
   target_link_libraries(quatref_fast_bench PRIVATE quatref::fast Eigen3::Eigen benchmark::benchmark)
+  # The same benchmark with every library compiled for x86-64-v3 (AVX2, FMA):
+  # the single-call functions are inline and follow the caller's target flags.
+  # Runs only on such a CPU; the library itself stays baseline.
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    add_executable(quatref_fast_bench_v3 bench/fast_bench.cpp)
+    target_compile_options(quatref_fast_bench_v3 PRIVATE -march=x86-64-v3)
+    target_include_directories(quatref_fast_bench_v3 SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
+    target_link_libraries(quatref_fast_bench_v3 PRIVATE quatref::fast Eigen3::Eigen benchmark::benchmark)
+  endif()
 endif()

@@ -88,6 +88,17 @@ add_test(NAME vectors.budgets_match_proofs COMMAND /usr/bin/python3 ${CMAKE_CURR
 set_tests_properties(vectors.budgets_match_proofs PROPERTIES LABELS vectors)
 quatref_add_test(fast_edge_test LABEL unit SOURCES fast_edge_test.cpp LIBS quatref::fast)
 quatref_add_test(fast_batch_test LABEL unit SOURCES fast_batch_test.cpp LIBS quatref::fast)
+# The single-call SIMD paths: baseline (SSE2) and x86-64-v3 (AVX), bit for bit.
+quatref_add_test(fast_simd_paths_test LABEL unit SOURCES fast_simd_paths_test.cpp LIBS quatref::fast)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  add_executable(fast_simd_paths_v3_test fast_simd_paths_test.cpp)
+  target_compile_options(fast_simd_paths_v3_test PRIVATE -march=x86-64-v3)
+  target_include_directories(fast_simd_paths_v3_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(fast_simd_paths_v3_test PRIVATE quatref::fast GTest::gtest_main quatref_warnings)
+  add_test(NAME fast_simd_paths_v3_test
+    COMMAND sh -c "grep -qw avx2 /proc/cpuinfo || { echo 'no AVX2: skipped'; exit 77; }; exec \"$0\"" $<TARGET_FILE:fast_simd_paths_v3_test>)
+  set_tests_properties(fast_simd_paths_v3_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+endif()
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 if(Eigen3_FOUND)
   quatref_add_test(fast_eigen_test LABEL unit SOURCES fast_eigen_test.cpp LIBS quatref::fast Eigen3::Eigen)

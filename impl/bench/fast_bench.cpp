@@ -1,5 +1,7 @@
 // quatref::fast against Eigen 3.4 and glm 0.9.9, single calls, in one run
-// (Google Benchmark; `.build/impl/quatref_fast_bench`). For each operation:
+// (Google Benchmark; `.build/impl/quatref_fast_bench`, built for the baseline
+// x86-64, and `quatref_fast_bench_v3`, the same source built with
+// -march=x86-64-v3 for all three libraries). For each operation:
 //   .../latency     a dependency chain (each call's output feeds the next)
 //   .../throughput  independent calls over a small array (L1-resident)
 // The same inputs for all three libraries; compare items_per_second across
@@ -63,80 +65,206 @@ void throughput(benchmark::State& st, F f) {
         for (int i = 0; i < N; ++i) f(i);
     st.SetItemsProcessed(st.iterations() * N);
 }
+/// A dependency chain: x <- step(x), one call per iteration.
+template <class X, class F>
+void latency(benchmark::State& st, X x, F step) {
+    for (auto _ : st) {
+        x = step(x);
+        benchmark::DoNotOptimize(x);
+    }
+    st.SetItemsProcessed(st.iterations());
+}
+/// For operations whose output is not their input's type, the chain feeds
+/// 0 * (an output component) back into the input: an IEEE multiply and add
+/// the compiler may not drop (NaN, -0), the same extra latency for every library.
+inline double feed(double input, double output) { return input + 0.0 * output; }
+
+// Inputs are unit quaternions, proper rotation matrices, vectors in [-1, 1]^3;
+// propagate: rate in [-1, 1]^3 rad/s, dt = 1/200 s.
+constexpr double kDt = 1.0 / 200, kT = 0.3;
 
 // ---- product -------------------------------------------------------------------
 void BM_product_latency_fast(benchmark::State& st) {
-    f::quat a = in().q[0];
-    for (auto _ : st) benchmark::DoNotOptimize(a = f::product(a, in().p[1]));
-    st.SetItemsProcessed(st.iterations());
+    latency(st, in().q[0], [](const f::quat& a) { return f::product(a, in().p[1]); });
 }
 void BM_product_latency_eigen(benchmark::State& st) {
-    Eigen::Quaterniond a = in().eq[0];
-    for (auto _ : st) benchmark::DoNotOptimize((a = a * in().ep[1]).coeffs());
-    st.SetItemsProcessed(st.iterations());
+    latency(st, in().eq[0], [](const Eigen::Quaterniond& a) { return Eigen::Quaterniond(a * in().ep[1]); });
 }
 void BM_product_latency_glm(benchmark::State& st) {
-    glm::dquat a = in().gq[0];
-    for (auto _ : st) benchmark::DoNotOptimize(a = a * in().gp[1]);
-    st.SetItemsProcessed(st.iterations());
+    latency(st, in().gq[0], [](const glm::dquat& a) { return a * in().gp[1]; });
 }
 void BM_product_throughput_fast(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(f::product(in().q[i], in().p[i])); });
+    throughput(st, [q = in().q.data(), p = in().p.data()](int i) { benchmark::DoNotOptimize(f::product(q[i], p[i])); });
 }
 void BM_product_throughput_eigen(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize((in().eq[i] * in().ep[i]).coeffs()); });
+    throughput(st, [eq = in().eq.data(), ep = in().ep.data()](int i) { benchmark::DoNotOptimize((eq[i] * ep[i]).coeffs()); });
 }
 void BM_product_throughput_glm(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(in().gq[i] * in().gp[i]); });
+    throughput(st, [gq = in().gq.data(), gp = in().gp.data()](int i) { benchmark::DoNotOptimize(gq[i] * gp[i]); });
 }
 
 // ---- rotate ----------------------------------------------------------------------
+void BM_rotate_latency_fast(benchmark::State& st) {
+    latency(st, in().v[0], [](const f::vec3& v) { return f::rotate(in().q[1], v); });
+}
+void BM_rotate_latency_eigen(benchmark::State& st) {
+    latency(st, in().ev[0], [](const Eigen::Vector3d& v) { return Eigen::Vector3d(in().eq[1] * v); });
+}
+void BM_rotate_latency_glm(benchmark::State& st) {
+    latency(st, in().gv[0], [](const glm::dvec3& v) { return in().gq[1] * v; });
+}
 void BM_rotate_throughput_fast(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(f::rotate(in().q[i], in().v[i])); });
+    throughput(st, [q = in().q.data(), v = in().v.data()](int i) { benchmark::DoNotOptimize(f::rotate(q[i], v[i])); });
 }
 void BM_rotate_throughput_eigen(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(Eigen::Vector3d(in().eq[i] * in().ev[i])); });
+    throughput(st, [eq = in().eq.data(), ev = in().ev.data()](int i) { benchmark::DoNotOptimize(Eigen::Vector3d(eq[i] * ev[i])); });
 }
 void BM_rotate_throughput_glm(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(in().gq[i] * in().gv[i]); });
+    throughput(st, [gq = in().gq.data(), gv = in().gv.data()](int i) { benchmark::DoNotOptimize(gq[i] * gv[i]); });
 }
 
-// ---- to_matrix / from_matrix / normalize / slerp ------------------------------------
+// ---- to_matrix -------------------------------------------------------------------
+void BM_to_matrix_latency_fast(benchmark::State& st) {
+    latency(st, in().q[0], [](f::quat q) {
+        const f::mat3 m = f::to_matrix(q);
+        q.w = feed(q.w, m.m[2][2]);
+        return q;
+    });
+}
+void BM_to_matrix_latency_eigen(benchmark::State& st) {
+    latency(st, in().eq[0], [](Eigen::Quaterniond q) {
+        const Eigen::Matrix3d m = q.toRotationMatrix();
+        q.w() = feed(q.w(), m(2, 2));
+        return q;
+    });
+}
+void BM_to_matrix_latency_glm(benchmark::State& st) {
+    latency(st, in().gq[0], [](glm::dquat q) {
+        const glm::dmat3 m = glm::mat3_cast(q);
+        q.w = feed(q.w, m[2][2]);
+        return q;
+    });
+}
 void BM_to_matrix_throughput_fast(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(f::to_matrix(in().q[i])); });
+    throughput(st, [q = in().q.data()](int i) { benchmark::DoNotOptimize(f::to_matrix(q[i])); });
 }
 void BM_to_matrix_throughput_eigen(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(Eigen::Matrix3d(in().eq[i].toRotationMatrix())); });
+    throughput(st, [eq = in().eq.data()](int i) { benchmark::DoNotOptimize(Eigen::Matrix3d(eq[i].toRotationMatrix())); });
 }
 void BM_to_matrix_throughput_glm(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(glm::mat3_cast(in().gq[i])); });
+    throughput(st, [gq = in().gq.data()](int i) { benchmark::DoNotOptimize(glm::mat3_cast(gq[i])); });
+}
+
+// ---- from_matrix -------------------------------------------------------------------
+void BM_from_matrix_latency_fast(benchmark::State& st) {
+    latency(st, in().m[0], [](f::mat3 m) {
+        const f::quat q = f::from_matrix(m);
+        m.m[0][0] = feed(m.m[0][0], q.w);
+        return m;
+    });
+}
+void BM_from_matrix_latency_eigen(benchmark::State& st) {
+    latency(st, in().em[0], [](Eigen::Matrix3d m) {
+        const Eigen::Quaterniond q(m);
+        m(0, 0) = feed(m(0, 0), q.w());
+        return m;
+    });
+}
+void BM_from_matrix_latency_glm(benchmark::State& st) {
+    latency(st, in().gm[0], [](glm::dmat3 m) {
+        const glm::dquat q = glm::quat_cast(m);
+        m[0][0] = feed(m[0][0], q.w);
+        return m;
+    });
 }
 void BM_from_matrix_throughput_fast(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(f::from_matrix(in().m[i])); });
+    throughput(st, [m = in().m.data()](int i) { benchmark::DoNotOptimize(f::from_matrix(m[i])); });
 }
 void BM_from_matrix_throughput_eigen(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(Eigen::Quaterniond(in().em[i]).coeffs()); });
+    throughput(st, [em = in().em.data()](int i) { benchmark::DoNotOptimize(Eigen::Quaterniond(em[i]).coeffs()); });
 }
 void BM_from_matrix_throughput_glm(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(glm::quat_cast(in().gm[i])); });
+    throughput(st, [gm = in().gm.data()](int i) { benchmark::DoNotOptimize(glm::quat_cast(gm[i])); });
+}
+
+// ---- normalize ---------------------------------------------------------------------
+void BM_normalize_latency_fast(benchmark::State& st) {
+    latency(st, in().p[0], [](const f::quat& q) { return f::normalize(q); });
+}
+void BM_normalize_latency_eigen(benchmark::State& st) {
+    latency(st, in().ep[0], [](const Eigen::Quaterniond& q) { return q.normalized(); });
+}
+void BM_normalize_latency_glm(benchmark::State& st) {
+    latency(st, in().gp[0], [](const glm::dquat& q) { return glm::normalize(q); });
 }
 void BM_normalize_throughput_fast(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(f::normalize(in().p[i])); });
+    throughput(st, [p = in().p.data()](int i) { benchmark::DoNotOptimize(f::normalize(p[i])); });
 }
 void BM_normalize_throughput_eigen(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(in().ep[i].normalized().coeffs()); });
+    throughput(st, [ep = in().ep.data()](int i) { benchmark::DoNotOptimize(ep[i].normalized().coeffs()); });
 }
 void BM_normalize_throughput_glm(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(glm::normalize(in().gp[i])); });
+    throughput(st, [gp = in().gp.data()](int i) { benchmark::DoNotOptimize(glm::normalize(gp[i])); });
+}
+
+// ---- slerp -------------------------------------------------------------------------
+void BM_slerp_latency_fast(benchmark::State& st) {
+    latency(st, in().q[0], [](f::quat a) {
+        const f::quat r = f::slerp(a, in().p[0], kT);
+        a.w = feed(a.w, r.w);
+        return a;
+    });
+}
+void BM_slerp_latency_eigen(benchmark::State& st) {
+    latency(st, in().eq[0], [](Eigen::Quaterniond a) {
+        const Eigen::Quaterniond r = a.slerp(kT, in().ep[0]);
+        a.w() = feed(a.w(), r.w());
+        return a;
+    });
+}
+void BM_slerp_latency_glm(benchmark::State& st) {
+    latency(st, in().gq[0], [](glm::dquat a) {
+        const glm::dquat r = glm::slerp(a, in().gp[0], kT);
+        a.w = feed(a.w, r.w);
+        return a;
+    });
 }
 void BM_slerp_throughput_fast(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(f::slerp(in().q[i], in().p[i], 0.3)); });
+    throughput(st, [q = in().q.data(), p = in().p.data()](int i) { benchmark::DoNotOptimize(f::slerp(q[i], p[i], kT)); });
 }
 void BM_slerp_throughput_eigen(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(in().eq[i].slerp(0.3, in().ep[i]).coeffs()); });
+    throughput(st, [eq = in().eq.data(), ep = in().ep.data()](int i) { benchmark::DoNotOptimize(eq[i].slerp(kT, ep[i]).coeffs()); });
 }
 void BM_slerp_throughput_glm(benchmark::State& st) {
-    throughput(st, [](int i) { benchmark::DoNotOptimize(glm::slerp(in().gq[i], in().gp[i], 0.3)); });
+    throughput(st, [gq = in().gq.data(), gp = in().gp.data()](int i) { benchmark::DoNotOptimize(glm::slerp(gq[i], gp[i], kT)); });
+}
+
+// ---- propagate: q (.) exp(w dt / 2) as each library's users write it ---------------
+Eigen::Quaterniond eigen_propagate(const Eigen::Quaterniond& q, const Eigen::Vector3d& w) {
+    const double n = w.norm();
+    return q * Eigen::Quaterniond(Eigen::AngleAxisd(n * kDt, w / n));
+}
+glm::dquat glm_propagate(const glm::dquat& q, const glm::dvec3& w) {
+    const double n = glm::length(w);
+    return q * glm::angleAxis(n * kDt, w / n);
+}
+void BM_propagate_latency_fast(benchmark::State& st) {
+    latency(st, in().q[0], [](const f::quat& q) { return f::propagate(q, in().v[1], kDt); });
+}
+void BM_propagate_latency_eigen(benchmark::State& st) {
+    latency(st, in().eq[0], [](const Eigen::Quaterniond& q) { return eigen_propagate(q, in().ev[1]); });
+}
+void BM_propagate_latency_glm(benchmark::State& st) {
+    latency(st, in().gq[0], [](const glm::dquat& q) { return glm_propagate(q, in().gv[1]); });
+}
+void BM_propagate_throughput_fast(benchmark::State& st) {
+    throughput(st, [q = in().q.data(), v = in().v.data()](int i) { benchmark::DoNotOptimize(f::propagate(q[i], v[i], kDt)); });
+}
+void BM_propagate_throughput_eigen(benchmark::State& st) {
+    throughput(st, [eq = in().eq.data(), ev = in().ev.data()](int i) { benchmark::DoNotOptimize(eigen_propagate(eq[i], ev[i]).coeffs()); });
+}
+void BM_propagate_throughput_glm(benchmark::State& st) {
+    throughput(st, [gq = in().gq.data(), gv = in().gv.data()](int i) { benchmark::DoNotOptimize(glm_propagate(gq[i], gv[i])); });
 }
 
 }  // namespace
@@ -147,19 +275,40 @@ BENCHMARK(BM_product_latency_glm);
 BENCHMARK(BM_product_throughput_fast);
 BENCHMARK(BM_product_throughput_eigen);
 BENCHMARK(BM_product_throughput_glm);
+BENCHMARK(BM_rotate_latency_fast);
+BENCHMARK(BM_rotate_latency_eigen);
+BENCHMARK(BM_rotate_latency_glm);
 BENCHMARK(BM_rotate_throughput_fast);
 BENCHMARK(BM_rotate_throughput_eigen);
 BENCHMARK(BM_rotate_throughput_glm);
+BENCHMARK(BM_to_matrix_latency_fast);
+BENCHMARK(BM_to_matrix_latency_eigen);
+BENCHMARK(BM_to_matrix_latency_glm);
 BENCHMARK(BM_to_matrix_throughput_fast);
 BENCHMARK(BM_to_matrix_throughput_eigen);
 BENCHMARK(BM_to_matrix_throughput_glm);
+BENCHMARK(BM_from_matrix_latency_fast);
+BENCHMARK(BM_from_matrix_latency_eigen);
+BENCHMARK(BM_from_matrix_latency_glm);
 BENCHMARK(BM_from_matrix_throughput_fast);
 BENCHMARK(BM_from_matrix_throughput_eigen);
 BENCHMARK(BM_from_matrix_throughput_glm);
+BENCHMARK(BM_normalize_latency_fast);
+BENCHMARK(BM_normalize_latency_eigen);
+BENCHMARK(BM_normalize_latency_glm);
 BENCHMARK(BM_normalize_throughput_fast);
 BENCHMARK(BM_normalize_throughput_eigen);
 BENCHMARK(BM_normalize_throughput_glm);
+BENCHMARK(BM_slerp_latency_fast);
+BENCHMARK(BM_slerp_latency_eigen);
+BENCHMARK(BM_slerp_latency_glm);
 BENCHMARK(BM_slerp_throughput_fast);
 BENCHMARK(BM_slerp_throughput_eigen);
 BENCHMARK(BM_slerp_throughput_glm);
+BENCHMARK(BM_propagate_latency_fast);
+BENCHMARK(BM_propagate_latency_eigen);
+BENCHMARK(BM_propagate_latency_glm);
+BENCHMARK(BM_propagate_throughput_fast);
+BENCHMARK(BM_propagate_throughput_eigen);
+BENCHMARK(BM_propagate_throughput_glm);
 BENCHMARK_MAIN();

@@ -146,8 +146,10 @@ quat from_matrix(const mat3& m) {
         const quat q = shepperd_direct(m);
         const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
         if (std::fabs(n2 - 1) <= 0x1p-45) {
-            const double n = std::sqrt(n2);
-            return detail::canonical({q.w / n, q.x / n, q.y / n, q.z / n});
+            // One reciprocal square root: ||q| - 1| grows by at most 2u, the
+            // angle not at all (a positive scale), within the 16u rotation budget.
+            const double r = 1 / std::sqrt(n2);
+            return detail::canonical({q.w * r, q.x * r, q.y * r, q.z * r});
         }
     }
     return shepperd_of_nearest(m, "from_matrix");

@@ -9,6 +9,7 @@
 // conventions, no shared code. Equation numbers are the design document's.
 #pragma once
 
+#include "product_kernels.hpp"
 #include "types.hpp"
 
 #include <cmath>
@@ -34,6 +35,11 @@ inline void require_finite(const vec3& v, const char* op) {
 inline void require_finite(double s, const char* op) {
     if (!std::isfinite(s)) refuse(op, "scalar is NaN or infinite");
 }
+/// Refuses non-finite input and the zero quaternion.
+inline void require_direction(const quat& q, const char* op) {
+    require_finite(q, op);
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) refuse(op, "the zero quaternion");
+}
 
 /// The exponent k with max |q_i| in [2^k, 2^(k+1)); q must be finite and non-zero.
 inline int scale_exponent(double a, double b, double c, double d) {
@@ -54,8 +60,7 @@ inline scaled_quat scaled_unchecked(const quat& q) {
     return {{std::ldexp(q.w, -k), std::ldexp(q.x, -k), std::ldexp(q.y, -k), std::ldexp(q.z, -k)}, k};
 }
 inline scaled_quat scaled(const quat& q, const char* op) {
-    require_finite(q, op);
-    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) refuse(op, "the zero quaternion");
+    require_direction(q, op);
     return scaled_unchecked(q);
 }
 
@@ -71,13 +76,9 @@ inline bool safe_sum_of_squares(double n2) { return n2 >= 0x1p-900 && n2 <= 0x1p
 /// via the scaled quaternion (same error bound: the scaling is exact).
 inline quat unit(const quat& q, const char* op) {
     const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-    if (safe_sum_of_squares(n2)) {
-        const double n = std::sqrt(n2);
-        return {q.w / n, q.x / n, q.y / n, q.z / n};
-    }
+    if (safe_sum_of_squares(n2)) return divide(q, std::sqrt(n2));
     const quat s = scaled(q, op).s;
-    const double n = std::sqrt(sum_sq(s));
-    return {s.w / n, s.x / n, s.y / n, s.z / n};
+    return divide(s, std::sqrt(sum_sq(s)));
 }
 
 /// As unit(), with one division and four multiplications (one more rounding
@@ -92,8 +93,15 @@ inline quat unit_by_reciprocal(const quat& q, const char* op) {
     return unit(q, op);
 }
 
-/// |v| without overflow or underflow (v finite).
+/// |v|^2 in the plain order (for the fast paths).
+inline double sum_sq(const vec3& v) { return v.x * v.x + v.y * v.y + v.z * v.z; }
+
+/// |v| without overflow or underflow (v finite). In the safe range the
+/// unscaled sum is the scaled one times an exact power of two (no square
+/// under- or overflows that matters): the same value, without ilogb/ldexp.
 inline double length(const vec3& v) {
+    const double s2 = sum_sq(v);
+    if (safe_sum_of_squares(s2)) return std::sqrt(s2);
     const double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
     if (m == 0) return 0;
     const int k = std::ilogb(m);
@@ -116,6 +124,13 @@ struct polar_form {
     double angle;  ///< atan2(|v|, w)
 };
 inline polar_form polar(const quat& q) {
+    // Fast path: |v|^2 in the safe range, so |v| and v/|v| need no scaling, and
+    // atan2 takes any ratio of finite arguments.
+    const double s2 = sum_sq(vec3{q.x, q.y, q.z});
+    if (safe_sum_of_squares(s2)) {
+        const double vn = std::sqrt(s2);
+        return {{q.x / vn, q.y / vn, q.z / vn}, std::atan2(vn, q.w)};
+    }
     const double mv = std::fmax(std::fmax(std::fabs(q.x), std::fabs(q.y)), std::fabs(q.z));
     if (mv == 0) return {{1, 0, 0}, std::atan2(0.0, q.w)};
     const int kv = std::ilogb(mv);
@@ -145,11 +160,9 @@ inline quat scale(double s, const quat& a) { return {s * a.w, s * a.x, s * a.y, 
 inline quat conjugate(const quat& a) { return {a.w, -a.x, -a.y, -a.z}; }
 
 // ---- eqs. 5, 6: products ------------------------------------------------------
-/// Hamilton product a (.) b, eq. 5.
-inline quat product(const quat& a, const quat& b) {
-    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
+/// Hamilton product a (.) b, eq. 5 (product_kernels.hpp: SSE2 or AVX by the
+/// caller's target flags, bitwise equal to the generic form).
+inline quat product(const quat& a, const quat& b) { return detail::product_simd(a, b); }
 /// Shuster product a (x) b = b (.) a, eq. 6.
 inline quat shuster_product(const quat& a, const quat& b) { return product(b, a); }
 
@@ -194,56 +207,79 @@ inline quat from_axis_angle(const vec3& axis, double angle) {
 }
 /// Angle in [0, pi] as 2 atan2(|v|, |w|); axis of the canonical sign; (1, 0, 0) at angle 0.
 inline axis_angle to_axis_angle(const quat& q) {
-    detail::scaled(q, "to_axis_angle");  // refuses zero and non-finite input
+    detail::require_direction(q, "to_axis_angle");
     const detail::polar_form p = detail::polar(detail::canonical(q));
     return {p.axis, 2 * p.angle};
 }
 
 // ---- eqs. 17-20: rotation operator and matrices -------------------------------
-/// q v q^-1 (eq. 18) for any non-zero q: v + w t + u x t, t = 2 u x v, with
-/// u = q/|q|; v scaled by a power of two so that subnormal and huge vectors
-/// keep their precision.
+namespace detail {
+/// vec(q (.) [0, v] (.) q^-1) for a q with |q|^2 in the safe range and a v
+/// whose products neither overflow nor lose digits to underflow: exactly the
+/// reference's evaluation order (rotation.hpp `rotate`: Hamilton products
+/// [a0 b0 - va.vb, (a0 vb + b0 va) + va x vb], inverse by four divisions), for
+/// which vectors/proofs/rotate.g proves at most 14.68 u |v| per component.
+/// One division per component of q^-1 and no square root.
+inline vec3 rotate_sandwich(const quat& q, const vec3& v) {
+    const double n2 = ((q.w * q.w + q.x * q.x) + q.y * q.y) + q.z * q.z;
+    const quat qi = divide({q.w, -q.x, -q.y, -q.z}, n2);
+    // t = q (.) [0, v]: its w is 0 - u.v (w 0 and the added 0 u are exact).
+    const quat t = {-((q.x * v.x + q.y * v.y) + q.z * v.z), q.w * v.x + (q.y * v.z - q.z * v.y),
+                    q.w * v.y + (q.z * v.x - q.x * v.z), q.w * v.z + (q.x * v.y - q.y * v.x)};
+    // vec(t (.) qi).
+    return {(t.w * qi.x + qi.w * t.x) + (t.y * qi.z - t.z * qi.y), (t.w * qi.y + qi.w * t.y) + (t.z * qi.x - t.x * qi.z),
+            (t.w * qi.z + qi.w * t.z) + (t.x * qi.y - t.y * qi.x)};
+}
+}  // namespace detail
+
+/// q v q^-1 (eq. 18) for any non-zero q, as the reference computes it
+/// (detail::rotate_sandwich, proven within the 15 u budget); q and v are
+/// scaled by powers of two (exactly: the rotation does not depend on |q|, and
+/// is linear in v) when their squares or products would leave the safe range.
 inline vec3 rotate(const quat& q, const vec3& v) {
-    const quat u = detail::unit_by_reciprocal(q, "rotate");
-    // Fast path: |v| in [2^-900, 2^900] (no product underflows to lose digits, no
-    // intermediate can overflow); NaN and infinity fail the test and are refused below.
+    const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    // |v| in [2^-900, 2^900]: no product underflows to lose digits, none overflows.
+    // NaN and infinity fail both tests and are refused below.
     const double av = std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z);
-    if (av >= 0x1p-900 && av <= 0x1p900) {
-        const vec3 t = {2 * (u.y * v.z - u.z * v.y), 2 * (u.z * v.x - u.x * v.z), 2 * (u.x * v.y - u.y * v.x)};
-        return {v.x + u.w * t.x + (u.y * t.z - u.z * t.y), v.y + u.w * t.y + (u.z * t.x - u.x * t.z),
-                v.z + u.w * t.z + (u.x * t.y - u.y * t.x)};
-    }
+    if (detail::safe_sum_of_squares(q2) && av >= 0x1p-900 && av <= 0x1p900) return detail::rotate_sandwich(q, v);
+    const quat s = detail::scaled(q, "rotate").s;
     detail::require_finite(v, "rotate");
     const double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
     if (m == 0) return v;
     const int k = std::ilogb(m);
-    const vec3 s = {std::ldexp(v.x, -k), std::ldexp(v.y, -k), std::ldexp(v.z, -k)};
-    const vec3 t = {2 * (u.y * s.z - u.z * s.y), 2 * (u.z * s.x - u.x * s.z), 2 * (u.x * s.y - u.y * s.x)};
-    const vec3 r = {s.x + u.w * t.x + (u.y * t.z - u.z * t.y), s.y + u.w * t.y + (u.z * t.x - u.x * t.z),
-                    s.z + u.w * t.z + (u.x * t.y - u.y * t.x)};
+    const vec3 r = detail::rotate_sandwich(s, {std::ldexp(v.x, -k), std::ldexp(v.y, -k), std::ldexp(v.z, -k)});
     return {std::ldexp(r.x, k), std::ldexp(r.y, k), std::ldexp(r.z, k)};
 }
 /// The passive rotation q^-1 v q = A(q) v.
 inline vec3 rotate_passive(const quat& q, const vec3& v) { return rotate(conjugate(q), v); }
 
 /// The active matrix R(q/|q|) = ((w^2 - |v|^2) I + 2 w [v x] + 2 v v^T) / |q|^2
-/// (eq. 20 with the active sign), from the scaled quaternion.
+/// (eq. 20 with the active sign), from the scaled quaternion, in exactly the
+/// evaluation order the Gappa proofs cover (vectors/proofs/to_matrix_*.g:
+/// D = w^2 - ((x^2 + y^2) + z^2), diagonal D + 2 v_i^2, off-diagonal
+/// 2 (v_i v_j +- w v_k), all times 1/|q|^2): at most 11.05 u per diagonal and
+/// 8.04 u per off-diagonal entry, with one division.
 inline mat3 to_matrix(const quat& q) {
     const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    // In the safe range no square over- or underflows (one that does is below
+    // 2^-1022 against |q|^2 >= 2^-900: negligible); elsewhere scale exactly.
     const quat s = detail::safe_sum_of_squares(q2) ? q : detail::scaled(q, "to_matrix").s;
-    const double n2 = detail::safe_sum_of_squares(q2) ? q2 : detail::sum_sq(s);
     const double w = s.w, x = s.x, y = s.y, z = s.z;
-    mat3 r;
-    r.m[0][0] = (w * w + x * x - y * y - z * z) / n2;
-    r.m[0][1] = 2 * (x * y - w * z) / n2;
-    r.m[0][2] = 2 * (x * z + w * y) / n2;
-    r.m[1][0] = 2 * (x * y + w * z) / n2;
-    r.m[1][1] = (w * w - x * x + y * y - z * z) / n2;
-    r.m[1][2] = 2 * (y * z - w * x) / n2;
-    r.m[2][0] = 2 * (x * z - w * y) / n2;
-    r.m[2][1] = 2 * (y * z + w * x) / n2;
-    r.m[2][2] = (w * w - x * x - y * y + z * z) / n2;
-    return r;
+    const double ww = w * w, xx = x * x, yy = y * y, zz = z * z;
+    const double n2 = ((ww + xx) + yy) + zz;
+    const double d = ww - ((xx + yy) + zz);
+    const double r = 1 / n2;
+    mat3 m;
+    m.m[0][0] = r * (d + 2 * xx);
+    m.m[0][1] = r * (2 * (x * y - w * z));
+    m.m[0][2] = r * (2 * (x * z + w * y));
+    m.m[1][0] = r * (2 * (x * y + w * z));
+    m.m[1][1] = r * (d + 2 * yy);
+    m.m[1][2] = r * (2 * (y * z - w * x));
+    m.m[2][0] = r * (2 * (x * z - w * y));
+    m.m[2][1] = r * (2 * (y * z + w * x));
+    m.m[2][2] = r * (d + 2 * zz);
+    return m;
 }
 /// The passive (attitude) matrix A = R^T, eq. 19 (corrected).
 inline mat3 to_matrix_passive(const quat& q) { return to_matrix(conjugate(q)); }
@@ -320,7 +356,7 @@ inline quat from_rotation_vector(const vec3& r) {
 }
 /// 2 vec(log(canonical(q/|q|))): |r| in [0, pi].
 inline vec3 to_rotation_vector(const quat& q) {
-    detail::scaled(q, "to_rotation_vector");  // refuses zero and non-finite input
+    detail::require_direction(q, "to_rotation_vector");
     const detail::polar_form p = detail::polar(detail::canonical(q));
     const double a = 2 * p.angle;
     return {a * p.axis.x, a * p.axis.y, a * p.axis.z};
