@@ -88,6 +88,10 @@ add_test(NAME vectors.budgets_match_proofs COMMAND /usr/bin/python3 ${CMAKE_CURR
 set_tests_properties(vectors.budgets_match_proofs PROPERTIES LABELS vectors)
 quatref_add_test(fast_edge_test LABEL unit SOURCES fast_edge_test.cpp LIBS quatref::fast)
 quatref_add_test(fast_batch_test LABEL unit SOURCES fast_batch_test.cpp LIBS quatref::fast)
+# Batched propagation and its vector sin/cos against MPFR, the scalar loop and the golden vectors.
+quatref_add_test(fast_batch_propagate_test LABEL unit
+  SOURCES fast_batch_propagate_test.cpp fast_batch_sincos_test.cpp LIBS quatref::fast quatref::reference quatref::subjects)
+target_compile_definitions(fast_batch_propagate_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The single-call SIMD paths: baseline (SSE2) and x86-64-v3 (AVX), bit for bit.
 quatref_add_test(fast_simd_paths_test LABEL unit SOURCES fast_simd_paths_test.cpp LIBS quatref::fast)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
