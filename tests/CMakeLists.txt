@@ -103,6 +103,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     COMMAND sh -c "grep -qw avx2 /proc/cpuinfo || { echo 'no AVX2: skipped'; exit 77; }; exec \"$0\"" $<TARGET_FILE:fast_simd_paths_v3_test>)
   set_tests_properties(fast_simd_paths_v3_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endif()
+# The accurate product against the exact product of the reference (tests may
+# use reference/, impl/ may not).
+quatref_add_test(fast_accurate_test LABEL unit SOURCES fast_accurate_test.cpp LIBS quatref::fast quatref::reference)
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 if(Eigen3_FOUND)
   quatref_add_test(fast_eigen_test LABEL unit SOURCES fast_eigen_test.cpp LIBS quatref::fast Eigen3::Eigen)
