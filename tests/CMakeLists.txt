@@ -60,6 +60,9 @@ add_test(NAME cli.check_passes_within_budget
 # The fast implementation passes every level-1 test (the CI gate of impl/).
 add_test(NAME vectors.fast_passes_level1 COMMAND $<TARGET_FILE:quatref_cli> check --impl fast --quiet)
 set_tests_properties(vectors.fast_passes_level1 PROPERTIES LABELS vectors)
+# ... and so does it with the accurate product (tools/subjects/fast_accurate.cpp).
+add_test(NAME vectors.fast_accurate_passes_level1 COMMAND $<TARGET_FILE:quatref_cli> check --impl fast-accurate --quiet)
+set_tests_properties(vectors.fast_accurate_passes_level1 PROPERTIES LABELS vectors)
 # impl/ shares conventions with reference/, never code.
 add_test(NAME impl.independent_of_reference
   COMMAND sh -c "! grep -rnE '#include[[:space:]]*[<\"][^>\"]*(reference|boost)' \"$0\"" ${PROJECT_SOURCE_DIR}/impl)

@@ -70,7 +70,14 @@ double angle_about_z(const std::vector<double>& q) { return 2 * std::atan2(q[3],
 // ---- the registry ------------------------------------------------------------
 
 TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
-    EXPECT_EQ(builtin_subject_names(), (std::vector<std::string>{"reference-double", "naive", "fast"}));
+    std::vector<std::string> expected = {"reference-double", "naive", "fast", "fast-accurate"};
+#ifdef QUATREF_SUBJECT_EIGEN
+    expected.push_back("eigen");  // built where Eigen 3.4 was found
+#endif
+#ifdef QUATREF_SUBJECT_GLM
+    expected.push_back("glm");  // built where glm was found
+#endif
+    EXPECT_EQ(builtin_subject_names(), expected);
     for (const auto& n : builtin_subject_names()) {
         const auto s = make_builtin_subject(n);
         ASSERT_NE(s, nullptr);
@@ -83,11 +90,11 @@ TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
 
 TEST(BuiltinSubjects, UnknownNameThrowsAndNamesTheKnownOnes) {
     try {
-        (void)make_builtin_subject("eigen");
+        (void)make_builtin_subject("no-such-library");
         FAIL() << "no exception";
     } catch (const std::invalid_argument& e) {
         const std::string m = e.what();
-        EXPECT_NE(m.find("eigen"), std::string::npos) << m;
+        EXPECT_NE(m.find("no-such-library"), std::string::npos) << m;
         EXPECT_NE(m.find("reference-double"), std::string::npos) << m;
         EXPECT_NE(m.find("naive"), std::string::npos) << m;
     }

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -186,6 +187,128 @@ TEST(CheckReports, MissingOperationsAreNotAvailableNotFailures) {
     EXPECT_GT(r.cells.at("product [hamilton/active/scalar_first]").at("*").passed, 300);
     EXPECT_GT(r.cells.at("norm [hamilton/active/scalar_first]").at("*").not_available, 200);
     EXPECT_EQ(r.cells.at("norm [hamilton/active/scalar_first]").at("*").run, 0);
+}
+
+// ---- the count of correctly rounded components --------------------------------
+
+// A crafted file: three products whose correctly rounded values are exact small
+// integers — 1 (.) 1 = 1, i (.) i = -1, (1 + i) (.) (1 + i) = 2i — and
+// from_matrix(I) = 1; a subject that answers each with a known deviation.
+const char* const kCraftedVectors = R"({"format": "quatref-vectors", "format_version": 1, "groups": [
+ {"operation": "product", "convention": {"product": "hamilton", "storage": "scalar_first", "sense": "active"},
+  "metric": "normwise", "budget": 4.0, "tests": [
+  {"id": "0000000000000001", "flags": ["Structured"], "input": {"a": ["0x1p+0", "0x0p+0", "0x0p+0", "0x0p+0"],
+   "b": ["0x1p+0", "0x0p+0", "0x0p+0", "0x0p+0"]}, "result": "valid",
+   "expected": {"q": ["0x1p+0", "0x0p+0", "0x0p+0", "0x0p+0"]}, "exact": {"q": ["1", "0", "0", "0"]}, "scale": "0x1p+0"},
+  {"id": "0000000000000002", "flags": ["Structured"], "input": {"a": ["0x0p+0", "0x1p+0", "0x0p+0", "0x0p+0"],
+   "b": ["0x0p+0", "0x1p+0", "0x0p+0", "0x0p+0"]}, "result": "valid",
+   "expected": {"q": ["-0x1p+0", "0x0p+0", "0x0p+0", "0x0p+0"]}, "exact": {"q": ["-1", "0", "0", "0"]}, "scale": "0x1p+0"},
+  {"id": "0000000000000003", "flags": ["Structured"], "input": {"a": ["0x1p+0", "0x1p+0", "0x0p+0", "0x0p+0"],
+   "b": ["0x1p+0", "0x1p+0", "0x0p+0", "0x0p+0"]}, "result": "valid",
+   "expected": {"q": ["0x0p+0", "0x1p+1", "0x0p+0", "0x0p+0"]}, "exact": {"q": ["0", "2", "0", "0"]}, "scale": "0x1p+1"}]},
+ {"operation": "from_matrix", "convention": {"product": "hamilton", "storage": "scalar_first", "sense": "active"},
+  "metric": "rotation", "budget": 16.0, "tests": [
+  {"id": "0000000000000004", "flags": ["Identity"], "input": {"m": ["0x1p+0", "0x0p+0", "0x0p+0", "0x0p+0", "0x1p+0",
+   "0x0p+0", "0x0p+0", "0x0p+0", "0x1p+0"]}, "result": "valid",
+   "expected": {"q": ["0x1p+0", "0x0p+0", "0x0p+0", "0x0p+0"]}, "exact": {"q": ["1", "0", "0", "0"]}}]}]})";
+
+/// Answers: test 1 exactly; test 2 with x = -0 (an exact zero: counts);
+/// test 3 with x one ulp above 2 (the one wrong component of twelve); the
+/// identity matrix with -1 (the other sheet of the double cover: all four count).
+struct known_deviations {
+    static constexpr const char* name = "known-deviations";
+    static std::string version() { return "test"; }
+    static convention_spec convention() { return {}; }
+    static quat_d product(const quat_d& a, const quat_d&) {
+        if (a.w == 1 && a.x == 0) return {1, 0, 0, 0};
+        if (a.w == 0) return {-1, -0.0, 0, 0};
+        return {0, std::nextafter(2.0, 3.0), 0, 0};
+    }
+    static quat_d from_matrix(const mat3_d&) { return {-1, 0, 0, 0}; }
+};
+
+TEST(CheckReports, CorrectlyRoundedComponentsAreCountedPerOperation) {
+    const fs::path dir = fs::temp_directory_path() / ("quatref_crafted_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    write_file_atomically(dir / "crafted.json", kCraftedVectors);
+    auto s = make_static_subject<known_deviations>();
+    const check_report r = run_check(*s, {dir / "crafted.json"});
+    fs::remove_all(dir);
+    EXPECT_EQ(r.failed(), 0);  // one ulp of 2 is 2^-51 = 4u, over the scale 2: 2u < 4u
+    const cell& product = r.cells.at("product [hamilton/active/scalar_first]").at("*");
+    EXPECT_EQ(product.components, 12);
+    EXPECT_EQ(product.components_correctly_rounded, 11);
+    EXPECT_DOUBLE_EQ(product.correctly_rounded_share(), 11.0 / 12.0);
+    const cell& from_matrix = r.cells.at("from_matrix [hamilton/active/scalar_first]").at("*");
+    EXPECT_EQ(from_matrix.components, 4);
+    EXPECT_EQ(from_matrix.components_correctly_rounded, 4);
+    const auto j = nlohmann::json::parse(report_json(r));
+    bool seen = false;
+    for (const auto& c : j["cells"])
+        if (c["operation"] == "product [hamilton/active/scalar_first]" && c["flag"] == "*") {
+            seen = true;
+            EXPECT_EQ(c["components"].get<long>(), 12);
+            EXPECT_EQ(c["components_correctly_rounded"].get<long>(), 11);
+            EXPECT_DOUBLE_EQ(c["correctly_rounded_share"].get<double>(), 11.0 / 12.0);
+        }
+    EXPECT_TRUE(seen);
+    // Rounded down in the text: 11/12 = 91.666..% shows as 91.66%.
+    EXPECT_NE(report_text(r, false).find("91.66%"), std::string::npos) << report_text(r, false);
+}
+
+// fast-accurate's product on level 1: the theorem of impl/.../accurate.hpp
+// (every component correctly rounded when each product a_i b_j is zero or in
+// [2^-968, 2^1020]) decides, from the inputs alone, which components must be
+// correctly rounded; those must all be, and the checker's reported share must
+// be at least their share of all components (the others, tiny or huge
+// products, carry no such guarantee).
+bool products_in_accurate_range(const std::vector<double>& a, const std::vector<double>& b) {
+    for (double x : a)
+        for (double y : b) {
+            if (x == 0 || y == 0) continue;
+            // 2^(ex + ey) <= |x y| < 2^(ex + ey + 2): in range if ex + ey is in [-968, 1018].
+            const int e = std::ilogb(x) + std::ilogb(y);
+            if (!std::isfinite(x) || !std::isfinite(y) || e < -968 || e > 1018) return false;
+        }
+    return true;
+}
+
+TEST(CheckAccurateProduct, CorrectlyRoundedWhereverTheTheoremApplies) {
+    std::ifstream in(committed / "product.json");
+    const auto doc = nlohmann::json::parse(in);
+    auto s = make_builtin_subject("fast-accurate");
+    long components = 0, in_range = 0, in_range_right = 0;
+    for (const auto& g : doc["groups"]) {
+        if (g["operation"] != "product" || g["convention"]["product"] != "hamilton" ||
+            g["convention"]["storage"] != "scalar_first")
+            continue;
+        for (const auto& t : g["tests"]) {
+            if (t["result"] != "valid") continue;
+            std::vector<double> a, b, want;
+            for (const auto& x : t["input"]["a"]) a.push_back(parse_hex(x.get<std::string>()));
+            for (const auto& x : t["input"]["b"]) b.push_back(parse_hex(x.get<std::string>()));
+            for (const auto& x : t["expected"]["q"]) want.push_back(parse_hex(x.get<std::string>()));
+            const call_result r = s->call("product", {a, b});
+            ASSERT_EQ(r.st, call_result::status::ok);
+            components += 4;
+            if (!products_in_accurate_range(a, b)) continue;
+            for (std::size_t i = 0; i < 4; ++i) {
+                ++in_range;
+                in_range_right += r.outputs[0][i] == want[i];
+                EXPECT_EQ(r.outputs[0][i], want[i]) << t["id"] << " component " << i;
+            }
+        }
+    }
+    ASSERT_GT(in_range, 0);
+    EXPECT_EQ(in_range_right, in_range);
+    const check_report rep = run_check(*s, {committed / "product.json"});
+    const cell& c = rep.cells.at("product [hamilton/active/scalar_first]").at("*");
+    EXPECT_EQ(c.components, components);
+    const double threshold = static_cast<double>(in_range) / static_cast<double>(components);
+    std::printf("[ share    ] fast-accurate product: %.4f correctly rounded, threshold %.4f (%ld of %ld components in range)\n",
+                c.correctly_rounded_share(), threshold, in_range, components);
+    EXPECT_GE(c.correctly_rounded_share(), threshold);
+    EXPECT_EQ(c.failed, 0);
 }
 
 }  // namespace

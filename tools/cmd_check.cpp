@@ -33,8 +33,11 @@ int cmd_check(int argc, char** argv) {
         else if (a == "--quiet") quiet = true;
         else throw usage_error("unknown option " + a);
     }
-    if (impl.empty() == exec.empty())
-        throw usage_error("check needs exactly one of --impl NAME (built-in: reference-double, naive, fast) or --exec 'COMMAND'");
+    if (impl.empty() == exec.empty()) {
+        std::string names;
+        for (const auto& n : vec::builtin_subject_names()) names += (names.empty() ? "" : ", ") + n;
+        throw usage_error("check needs exactly one of --impl NAME (built-in: " + names + ") or --exec 'COMMAND'");
+    }
     if (!convention.empty() && exec.empty()) throw usage_error("--convention is for --exec subjects");
     std::unique_ptr<vec::subject> s;
     try {

@@ -2,6 +2,8 @@
 // failure, 2 a usage or input error.
 #include "cli.hpp"
 
+#include <subject.hpp>
+
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -31,10 +33,23 @@ constexpr const char* usage =
     "        [--vectors PATH] [--json FILE] [--junit FILE] [--all-flags] [--quiet]\n"
     "      run a subject on the vectors (default: the committed level-1 set) and\n"
     "      report, per operation and flag, tests run, passed and failed and the\n"
-    "      worst, median and 99th-percentile error against the budget. Exit 0: all\n"
-    "      within budget; 1: a conformance failure; 2: a usage or vector-file error.\n"
-    "      Built-in subjects: reference-double, naive, fast. --exec runs any program that\n"
-    "      speaks tools/PROTOCOL.md; SPEC e.g. hamilton,active,scalar_last\n";
+    "      worst, median and 99th-percentile error against the budget, and the share\n"
+    "      of output components that are correctly rounded. Exit 0: all within\n"
+    "      budget; 1: a conformance failure; 2: a usage or vector-file error.\n"
+    "      Built-in subjects: {subjects}.\n"
+    "      --exec runs any program that speaks tools/PROTOCOL.md; SPEC e.g.\n"
+    "      hamilton,active,scalar_last\n";
+
+/// The usage text with the built-in subjects of this build (eigen and glm
+/// only where those libraries were found).
+std::string usage_text() {
+    std::string names;
+    for (const auto& n : quatref::vec::builtin_subject_names()) names += (names.empty() ? "" : ", ") + n;
+    std::string text = usage;
+    const std::string slot = "{subjects}";
+    text.replace(text.find(slot), slot.size(), names);
+    return text;
+}
 
 }  // namespace
 
@@ -73,7 +88,7 @@ long parse_long(const std::string& option, const std::string& text) {
 
 int main(int argc, char** argv) {
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-        std::fputs(usage, argc < 2 ? stderr : stdout);
+        std::fputs(usage_text().c_str(), argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
     const std::string cmd = argv[1];
@@ -82,10 +97,10 @@ int main(int argc, char** argv) {
         if (cmd == "gen") return quatref::cli::cmd_gen(argc - 2, argv + 2);
         if (cmd == "check") return quatref::cli::cmd_check(argc - 2, argv + 2);
         if (cmd == "gate") return quatref::cli::cmd_gate(argc - 2, argv + 2);
-        std::fprintf(stderr, "quatref: unknown command '%s'\n%s", cmd.c_str(), usage);
+        std::fprintf(stderr, "quatref: unknown command '%s'\n%s", cmd.c_str(), usage_text().c_str());
         return 2;
     } catch (const quatref::cli::usage_error& e) {
-        std::fprintf(stderr, "quatref %s: %s\n%s", cmd.c_str(), e.what(), usage);
+        std::fprintf(stderr, "quatref %s: %s\n%s", cmd.c_str(), e.what(), usage_text().c_str());
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "quatref %s: error: %s\n", cmd.c_str(), e.what());

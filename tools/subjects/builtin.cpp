@@ -16,6 +16,7 @@ const entry kBuiltins[] = {
     {reference_double_adapter::name, &make_reference_double_subject},
     {naive_adapter::name, &make_naive_subject},
     {"fast", &make_fast_subject},
+    {"fast-accurate", &make_fast_accurate_subject},
 };
 
 }  // namespace

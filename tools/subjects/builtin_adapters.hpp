@@ -80,5 +80,7 @@ std::unique_ptr<subject> make_reference_double_subject();
 std::unique_ptr<subject> make_naive_subject();
 /// quatref::fast (impl/), in fast.cpp.
 std::unique_ptr<subject> make_fast_subject();
+/// quatref::fast with product_accurate as its product, in fast_accurate.cpp.
+std::unique_ptr<subject> make_fast_accurate_subject();
 
 }  // namespace quatref::vec

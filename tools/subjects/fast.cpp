@@ -1,65 +1,10 @@
-// The built-in subject "fast": quatref::fast (impl/) through a static adapter
-// that translates only argument layout (both use w, x, y, z; row-major).
+// The built-in subject "fast": quatref::fast (impl/) through its static
+// adapter (fast_adapter.hpp).
 #include "builtin_adapters.hpp"
-
-#include <quatref/fast/operations.hpp>
+#include "fast_adapter.hpp"
 
 namespace quatref::vec {
 
-namespace {
-
-namespace f = quatref::fast;
-f::quat in(const quat_d& q) { return {q.w, q.x, q.y, q.z}; }
-f::vec3 in(const vec3_d& v) { return {v.x, v.y, v.z}; }
-f::mat3 in(const mat3_d& m) {
-    f::mat3 r;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) r.m[i][j] = m.m[i][j];
-    return r;
-}
-quat_d out(const f::quat& q) { return {q.w, q.x, q.y, q.z}; }
-vec3_d out(const f::vec3& v) { return {v.x, v.y, v.z}; }
-mat3_d out(const f::mat3& m) {
-    mat3_d r;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) r.m[i][j] = m.m[i][j];
-    return r;
-}
-
-struct fast_adapter {
-    static constexpr const char* name = "fast";
-    static std::string version() { return f::version(); }
-    static convention_spec convention() { return {}; }
-    static quat_d add(const quat_d& a, const quat_d& b) { return out(f::add(in(a), in(b))); }
-    static quat_d subtract(const quat_d& a, const quat_d& b) { return out(f::subtract(in(a), in(b))); }
-    static quat_d scale(double s, const quat_d& a) { return out(f::scale(s, in(a))); }
-    static quat_d conjugate(const quat_d& a) { return out(f::conjugate(in(a))); }
-    static quat_d product(const quat_d& a, const quat_d& b) { return out(f::product(in(a), in(b))); }
-    static double squared_norm(const quat_d& a) { return f::squared_norm(in(a)); }
-    static double norm(const quat_d& a) { return f::norm(in(a)); }
-    static quat_d normalize(const quat_d& a) { return out(f::normalize(in(a))); }
-    static quat_d inverse(const quat_d& a) { return out(f::inverse(in(a))); }
-    static quat_d from_axis_angle(const vec3_d& axis, double angle) { return out(f::from_axis_angle(in(axis), angle)); }
-    static axis_angle_d to_axis_angle(const quat_d& q) {
-        const f::axis_angle r = f::to_axis_angle(in(q));
-        return {out(r.axis), r.angle};
-    }
-    static vec3_d rotate(const quat_d& q, const vec3_d& v) { return out(f::rotate(in(q), in(v))); }
-    static mat3_d to_matrix(const quat_d& q) { return out(f::to_matrix(in(q))); }
-    static quat_d from_matrix(const mat3_d& m) { return out(f::from_matrix(in(m))); }
-    static quat_d error_quaternion(const quat_d& q, const quat_d& qd) { return out(f::error_quaternion(in(q), in(qd))); }
-    static quat_d derivative(const quat_d& q, const vec3_d& w) { return out(f::derivative(in(q), in(w))); }
-    static quat_d propagate(const quat_d& q, const vec3_d& w, double dt) { return out(f::propagate(in(q), in(w), dt)); }
-    static quat_d exp(const quat_d& a) { return out(f::exp(in(a))); }
-    static quat_d log(const quat_d& a) { return out(f::log(in(a))); }
-    static quat_d from_rotation_vector(const vec3_d& r) { return out(f::from_rotation_vector(in(r))); }
-    static vec3_d to_rotation_vector(const quat_d& q) { return out(f::to_rotation_vector(in(q))); }
-    static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(f::slerp(in(a), in(b), t)); }
-    static double angle_between(const quat_d& a, const quat_d& b) { return f::angle_between(in(a), in(b)); }
-};
-
-}  // namespace
-
-std::unique_ptr<subject> make_fast_subject() { return make_static_subject<fast_adapter>(); }
+std::unique_ptr<subject> make_fast_subject() { return make_static_subject<fast_subject::fast_adapter>(); }
 
 }  // namespace quatref::vec

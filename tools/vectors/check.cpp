@@ -135,14 +135,35 @@ double measure(metric m, const values& got, const std::vector<std::vector<mp>>& 
     return static_cast<double>(worst);
 }
 
+/// How many components of `got` equal the correctly rounded `rounded` (zero
+/// error); under the rotation metric, the better of `rounded` and its negation.
+long correctly_rounded_components(metric m, const values& got, const values& rounded) {
+    auto count = [&](double sign) {
+        long n = 0;
+        for (std::size_t o = 0; o < got.size(); ++o)
+            for (std::size_t i = 0; i < got[o].size(); ++i) n += got[o][i] == sign * rounded[o][i];
+        return n;
+    };
+    return m == metric::rotation ? std::max(count(1), count(-1)) : count(1);
+}
+
+long component_count(const values& v) {
+    long n = 0;
+    for (const auto& x : v) n += static_cast<long>(x.size());
+    return n;
+}
+
 bool matches(const operation_info& op, const convention_spec& group, const convention_spec& subj) {
     if (op.depends_on_product && group.product != subj.product) return false;
     if (op.depends_on_sense && group.sense != subj.sense) return false;
     return group.storage == subj.storage;
 }
 
-void record(cell& c, double err, const std::string& id, const std::string& inputs) {
+void record(cell& c, double err, long components, long correctly_rounded, const std::string& id,
+            const std::string& inputs) {
     c.errors.push_back(err);
+    c.components += components;
+    c.components_correctly_rounded += correctly_rounded;
     if (c.errors.size() == 1 || err > c.worst) {
         c.worst = err;
         c.worst_id = id;
@@ -157,6 +178,9 @@ double cell::median() const {
     std::vector<double> e = errors;
     std::nth_element(e.begin(), e.begin() + static_cast<long>(e.size() / 2), e.end());
     return e[e.size() / 2];
+}
+double cell::correctly_rounded_share() const {
+    return components == 0 ? 0 : static_cast<double>(components_correctly_rounded) / static_cast<double>(components);
 }
 double cell::p99() const {
     if (errors.empty()) return 0;
@@ -302,6 +326,7 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                 bool ok = false;
                 std::string what;
                 double err = 0;
+                long rounded_right = 0;  // components with zero error
                 if (res == result::invalid) {
                     ok = cr.st == call_result::status::error;
                     if (!ok)
@@ -316,8 +341,13 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                         what = "answered with the wrong number of outputs";
                     } else {
                         err = INFINITY;
-                        for (const auto& [rounded, exact] : answers)
-                            err = std::min(err, measure(op->m, cr.outputs, exact, rounded, scale));
+                        bool first = true;
+                        for (const auto& [rounded, exact_value] : answers) {
+                            const double e = measure(op->m, cr.outputs, exact_value, rounded, scale);
+                            const long n = correctly_rounded_components(op->m, cr.outputs, rounded);
+                            if (first || e < err || (e == err && n > rounded_right)) err = e, rounded_right = n;
+                            first = false;
+                        }
                         ok = err <= budget;
                         if (!ok) {
                             std::ostringstream os;
@@ -330,7 +360,7 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                     ++c->run;
                     ok ? ++c->passed : ++c->failed;
                     if (res != result::invalid && cr.st == call_result::status::ok && cr.outputs.size() == op->outputs.size())
-                        record(*c, err, id, inputs_text);
+                        record(*c, err, component_count(cr.outputs), rounded_right, id, inputs_text);
                 }
                 if (!ok)
                     rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text});
@@ -344,19 +374,23 @@ std::string report_text(const check_report& r, bool all_flags) {
     std::ostringstream os;
     os << "subject " << r.subject << " (" << r.version << "), convention " << r.convention.str() << "\n";
     char line[512];
-    std::snprintf(line, sizeof line, "%-48s %-18s %6s %6s %6s %5s %10s %10s %10s %8s  %s\n", "operation [convention]", "flag",
-                  "run", "pass", "fail", "n/a", "worst", "median", "p99", "budget", "worst test");
+    std::snprintf(line, sizeof line, "%-48s %-18s %6s %6s %6s %5s %10s %10s %10s %8s %9s  %s\n", "operation [convention]",
+                  "flag", "run", "pass", "fail", "n/a", "worst", "median", "p99", "budget", "c.rounded", "worst test");
     os << line;
     for (const auto& [key, flags] : r.cells)
         for (const auto& [flag, c] : flags) {
             if (!all_flags && flag != "*" && c.failed == 0) continue;
-            std::snprintf(line, sizeof line, "%-48s %-18s %6ld %6ld %6ld %5ld %10.3g %10.3g %10.3g %8.3g  %s\n",
+            char share[16] = "-";
+            if (c.components > 0)  // rounded down: 100.00% only when every component is
+                std::snprintf(share, sizeof share, "%.2f%%", std::floor(1e4 * c.correctly_rounded_share()) / 100);
+            std::snprintf(line, sizeof line, "%-48s %-18s %6ld %6ld %6ld %5ld %10.3g %10.3g %10.3g %8.3g %9s  %s\n",
                           flag == "*" ? key.c_str() : "", flag == "*" ? "(all)" : flag.c_str(), c.run, c.passed,
-                          c.failed, c.not_available, c.worst, c.median(), c.p99(), c.budget, c.worst_id.c_str());
+                          c.failed, c.not_available, c.worst, c.median(), c.p99(), c.budget, share, c.worst_id.c_str());
             os << line;
         }
     os << r.run() << " tests run, " << r.run() - r.failed() << " passed, " << r.failed() << " failed ("
-       << r.tests_skipped_convention << " tests of other conventions skipped, " << r.files << " files)\n";
+       << r.tests_skipped_convention << " tests of other conventions skipped, " << r.files << " files)\n"
+       << "c.rounded: the share of output components with zero error, i.e. correctly rounded (equal to the expected value)\n";
     return os.str();
 }
 
@@ -374,7 +408,9 @@ std::string report_json(const check_report& r) {
             ops.push_back({{"operation", key}, {"flag", flag}, {"run", c.run}, {"passed", c.passed}, {"failed", c.failed},
                            {"not_available", c.not_available}, {"worst", std::isfinite(c.worst) ? c.worst : 1e308},
                            {"worst_test", c.worst_id}, {"worst_inputs", c.worst_inputs}, {"median", c.median()},
-                           {"p99", c.p99()}, {"budget", c.budget}, {"unit", c.unit}});
+                           {"p99", c.p99()}, {"budget", c.budget}, {"unit", c.unit}, {"components", c.components},
+                           {"components_correctly_rounded", c.components_correctly_rounded},
+                           {"correctly_rounded_share", c.correctly_rounded_share()}});
     j["cells"] = ops;
     nlohmann::ordered_json f = nlohmann::ordered_json::array();
     for (const auto& x : r.failures)

@@ -32,8 +32,17 @@ struct cell {
     std::string worst_id, worst_inputs;
     double budget = 0;
     std::string unit;
+    /// Output components of the answered valid/acceptable tests, and how many
+    /// of them have zero error: equal to the expected value, which is the
+    /// correctly rounded exact one (so these are the correctly rounded
+    /// components). +0 and -0 are equal (an exact zero either way); under the
+    /// rotation metric a quaternion is compared with both x and -x (the
+    /// double cover) and counts the better; for `acceptable` tests, against
+    /// the alternative the error was measured from.
+    long components = 0, components_correctly_rounded = 0;
     double median() const;
     double p99() const;
+    double correctly_rounded_share() const;  ///< components_correctly_rounded / components (0 when none)
 };
 
 struct check_report {

@@ -7,6 +7,7 @@ namespace quatref::vec {
 const std::vector<expectation>& builtin_expectations() {
     static const std::vector<expectation> e = {
         {"fast", "quatref::fast (impl/): must pass every test, extremes included", {}, {}},
+        {"fast-accurate", "quatref::fast with the correctly rounded product: must pass every test", {}, {}},
         {"reference-double",
          "the plain formulas of the reference in double: sums of squares overflow and underflow",
          {"Huge", "Tiny", "Subnormal", "WideRange", "RandomBits"},
