@@ -441,4 +441,73 @@ TEST_F(Naive, HalfTurnAxisIsNotCanonicalised) {
     EXPECT_EQ(r[1][0], std::numbers::pi);
 }
 
+// ---- the library subjects (eigen, glm), where built -------------------------------
+// Thin adapters: these tests check the translation of argument layout (w
+// first for us, last in Eigen's and glm's storage; row-major for us,
+// column-major in both libraries) on inputs whose answers are exact, so that
+// a swapped component or a transposed matrix shows as a wrong number.
+
+#if defined(QUATREF_SUBJECT_EIGEN) || defined(QUATREF_SUBJECT_GLM)
+class LibrarySubject : public ::testing::TestWithParam<std::string> {
+protected:
+    std::unique_ptr<subject> s = make_builtin_subject(GetParam());
+};
+
+TEST_P(LibrarySubject, NameVersionAndConvention) {
+    EXPECT_EQ(s->name(), GetParam());
+    EXPECT_NE(s->version().find(GetParam() == "eigen" ? "Eigen 3.4" : "glm 0.9.9"), std::string::npos) << s->version();
+    EXPECT_EQ(s->convention(), (convention_spec{"hamilton", "scalar_first", "active"}));
+}
+
+TEST_P(LibrarySubject, ProductComponentsInOurOrder) {
+    // eq. 2: ij = k; (1,2,3,4)(5,6,7,8) = (5-12-21-32, 6+10+24-28, 7-16+15+32, 8+14-18+20), exact.
+    EXPECT_EQ(ok(*s, "product", {{0, 1, 0, 0}, {0, 0, 1, 0}})[0], (std::vector<double>{0, 0, 0, 1}));
+    EXPECT_EQ(ok(*s, "product", {{1, 2, 3, 4}, {5, 6, 7, 8}})[0], (std::vector<double>{-60, 12, 30, 24}));
+}
+
+// q = (1,1,1,1)/2: the turn by 120 degrees about (1,1,1), x -> y -> z -> x.
+// Its matrix, row-major, is [0 0 1; 1 0 0; 0 1 0] (R e_x = e_y is column 0);
+// every term of the unit-quaternion formulas is 0, 1/4 or 1/2, so the
+// answers are exact (a transposed matrix would read [0 1 0; 0 0 1; 1 0 0]).
+TEST_P(LibrarySubject, MatricesRowMajorBothWays) {
+    const std::vector<double> q{0.5, 0.5, 0.5, 0.5}, r{0, 0, 1, 1, 0, 0, 0, 1, 0};
+    EXPECT_EQ(ok(*s, "to_matrix", {q})[0], r);
+    EXPECT_EQ(ok(*s, "from_matrix", {r})[0], q);
+    EXPECT_EQ(ok(*s, "rotate", {q, {1, 0, 0}})[0], (std::vector<double>{0, 1, 0}));
+}
+
+TEST_P(LibrarySubject, HalfTurnAxisAngle) {
+    // (0,0,0,1): half turn about z. The angle is 2 atan2(1, 0) or 2 acos(0): the C
+    // library's pi/2 within 1 ulp (2u relative), doubled exactly: within 2u pi of pi.
+    const values r = ok(*s, "to_axis_angle", {{0, 0, 0, 1}});
+    EXPECT_EQ(r[0], (std::vector<double>{0, 0, 1}));
+    EXPECT_NEAR(r[1][0], std::numbers::pi, 2 * u * std::numbers::pi);
+}
+
+TEST_P(LibrarySubject, OperationsTheLibraryLacksAreNotAvailable) {
+    // Neither library has an error quaternion, kinematics or rotation vectors.
+    for (const char* op : {"error_quaternion", "derivative", "to_rotation_vector"})
+        EXPECT_EQ(s->call(op, {{1, 0, 0, 0}, {1, 0, 0, 0}}).st, status::unsupported) << op;
+    // Eigen has no quaternion exp; glm has no angle between two quaternions.
+    if (GetParam() == "eigen") {
+        EXPECT_EQ(s->call("exp", {{0, 1, 0, 0}}).st, status::unsupported);
+    } else {
+        EXPECT_EQ(s->call("angle_between", {{1, 0, 0, 0}, {1, 0, 0, 0}}).st, status::unsupported);
+    }
+}
+
+std::vector<std::string> library_subjects() {
+    std::vector<std::string> names;
+#ifdef QUATREF_SUBJECT_EIGEN
+    names.push_back("eigen");
+#endif
+#ifdef QUATREF_SUBJECT_GLM
+    names.push_back("glm");
+#endif
+    return names;
+}
+INSTANTIATE_TEST_SUITE_P(Built, LibrarySubject, ::testing::ValuesIn(library_subjects()),
+                         [](const auto& info) { return info.param; });
+#endif
+
 }  // namespace

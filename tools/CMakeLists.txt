@@ -17,6 +17,20 @@ add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_doub
 add_library(quatref::subjects ALIAS quatref_subjects)
 target_include_directories(quatref_subjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/subjects)
 target_link_libraries(quatref_subjects PUBLIC quatref::vectors PRIVATE quatref::fast quatref_warnings)
+# Eigen and glm as subjects ("eigen", "glm"), only where the libraries are
+# found; QUATREF_SUBJECT_EIGEN / _GLM tell builtin.cpp (and the tests) which.
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+if(Eigen3_FOUND)
+  target_sources(quatref_subjects PRIVATE subjects/eigen.cpp)
+  target_link_libraries(quatref_subjects PRIVATE Eigen3::Eigen)
+  target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_EIGEN)
+endif()
+find_path(GLM_INCLUDE_DIR glm/glm.hpp)
+if(GLM_INCLUDE_DIR)
+  target_sources(quatref_subjects PRIVATE subjects/glm.cpp)
+  target_include_directories(quatref_subjects SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
+  target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_GLM)
+endif()
 
 add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp)
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)

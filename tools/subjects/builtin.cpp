@@ -17,6 +17,12 @@ const entry kBuiltins[] = {
     {naive_adapter::name, &make_naive_subject},
     {"fast", &make_fast_subject},
     {"fast-accurate", &make_fast_accurate_subject},
+#ifdef QUATREF_SUBJECT_EIGEN
+    {"eigen", &make_eigen_subject},
+#endif
+#ifdef QUATREF_SUBJECT_GLM
+    {"glm", &make_glm_subject},
+#endif
 };
 
 }  // namespace

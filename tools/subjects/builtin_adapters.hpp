@@ -82,5 +82,13 @@ std::unique_ptr<subject> make_naive_subject();
 std::unique_ptr<subject> make_fast_subject();
 /// quatref::fast with product_accurate as its product, in fast_accurate.cpp.
 std::unique_ptr<subject> make_fast_accurate_subject();
+#ifdef QUATREF_SUBJECT_EIGEN
+/// Eigen 3.4's Quaterniond, in eigen.cpp (built only where Eigen 3.4 is found).
+std::unique_ptr<subject> make_eigen_subject();
+#endif
+#ifdef QUATREF_SUBJECT_GLM
+/// glm 0.9.9's dquat, in glm.cpp (built only where glm is found).
+std::unique_ptr<subject> make_glm_subject();
+#endif
 
 }  // namespace quatref::vec

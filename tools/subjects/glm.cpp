@@ -1,0 +1,92 @@
+// The built-in subject "glm": glm 0.9.9's glm::dquat, called as its users call
+// it, through a static adapter that translates only argument layout:
+// glm::dquat(w, x, y, z) and .w .x .y .z (glm stores x, y, z, w; our
+// canonical order is w, x, y, z), and matrices element by element, M[c][r] =
+// m[r][c] (glm's dmat3 is indexed column first, ours row first). Results are
+// never corrected.
+//
+// Convention: Hamilton product, active rotation (q * v = q v q^-1).
+//
+// The operations are those glm has a direct function for:
+//   add, subtract, scale    a + b, a - b, s * a
+//   product                 a * b
+//   conjugate, inverse      glm::conjugate, glm::inverse
+//   norm, squared_norm      glm::length(q), glm::dot(q, q)
+//   normalize               glm::normalize
+//   from_axis_angle         glm::angleAxis(angle, axis)
+//   to_axis_angle           glm::axis(q), glm::angle(q) (glm's angle is in [0, 2 pi):
+//                           for w < 0 it is not the vectors' canonical [0, pi] form)
+//   rotate                  q * v
+//   to_matrix, from_matrix  glm::mat3_cast, glm::quat_cast
+//   exp, log                glm::exp, glm::log
+//   slerp                   glm::slerp(a, b, t) (the shorter-path one)
+// Left out (glm has none): error_quaternion, derivative, propagate,
+// from_rotation_vector, to_rotation_vector, angle_between. glm never throws:
+// inputs the vectors call invalid get an answer, which the checker counts as
+// failures.
+#include "builtin_adapters.hpp"
+
+#include <glm/ext/quaternion_common.hpp>
+#include <glm/ext/quaternion_double.hpp>
+#include <glm/ext/quaternion_exponential.hpp>
+#include <glm/ext/quaternion_geometric.hpp>
+#include <glm/ext/quaternion_trigonometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include <string>
+
+namespace quatref::vec {
+
+namespace {
+
+glm::dquat in(const quat_d& q) { return glm::dquat(q.w, q.x, q.y, q.z); }
+glm::dvec3 in(const vec3_d& v) { return glm::dvec3(v.x, v.y, v.z); }
+glm::dmat3 in(const mat3_d& m) {
+    glm::dmat3 r;
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) r[col][row] = m.m[row][col];
+    return r;
+}
+quat_d out(const glm::dquat& q) { return {q.w, q.x, q.y, q.z}; }
+vec3_d out(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+mat3_d out(const glm::dmat3& m) {
+    mat3_d r;
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) r.m[row][col] = m[col][row];
+    return r;
+}
+
+struct glm_adapter {
+    static constexpr const char* name = "glm";
+    static std::string version() {
+        return "glm " + std::to_string(GLM_VERSION_MAJOR) + "." + std::to_string(GLM_VERSION_MINOR) + "." +
+               std::to_string(GLM_VERSION_PATCH) + "." + std::to_string(GLM_VERSION_REVISION) + " dquat";
+    }
+    static convention_spec convention() { return {"hamilton", "scalar_first", "active"}; }
+
+    static quat_d add(const quat_d& a, const quat_d& b) { return out(in(a) + in(b)); }
+    static quat_d subtract(const quat_d& a, const quat_d& b) { return out(in(a) - in(b)); }
+    static quat_d scale(double s, const quat_d& a) { return out(s * in(a)); }
+    static quat_d product(const quat_d& a, const quat_d& b) { return out(in(a) * in(b)); }
+    static quat_d conjugate(const quat_d& a) { return out(glm::conjugate(in(a))); }
+    static quat_d inverse(const quat_d& a) { return out(glm::inverse(in(a))); }
+    static double norm(const quat_d& a) { return glm::length(in(a)); }
+    static double squared_norm(const quat_d& a) { return glm::dot(in(a), in(a)); }
+    static quat_d normalize(const quat_d& a) { return out(glm::normalize(in(a))); }
+    static quat_d from_axis_angle(const vec3_d& axis, double angle) { return out(glm::angleAxis(angle, in(axis))); }
+    static axis_angle_d to_axis_angle(const quat_d& q) { return {out(glm::axis(in(q))), glm::angle(in(q))}; }
+    static vec3_d rotate(const quat_d& q, const vec3_d& v) { return out(in(q) * in(v)); }
+    static mat3_d to_matrix(const quat_d& q) { return out(glm::mat3_cast(in(q))); }
+    static quat_d from_matrix(const mat3_d& m) { return out(glm::quat_cast(in(m))); }
+    static quat_d exp(const quat_d& a) { return out(glm::exp(in(a))); }
+    static quat_d log(const quat_d& a) { return out(glm::log(in(a))); }
+    static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(glm::slerp(in(a), in(b), t)); }
+};
+
+}  // namespace
+
+std::unique_ptr<subject> make_glm_subject() { return make_static_subject<glm_adapter>(); }
+
+}  // namespace quatref::vec
