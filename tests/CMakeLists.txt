@@ -90,7 +90,7 @@ set_tests_properties(vectors.gappa_proofs PROPERTIES LABELS vectors TIMEOUT 900)
 add_test(NAME vectors.budgets_match_proofs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/budgets_match_proofs_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors.budgets_match_proofs PROPERTIES LABELS vectors)
 quatref_add_test(fast_edge_test LABEL unit SOURCES fast_edge_test.cpp LIBS quatref::fast)
-quatref_add_test(fast_batch_test LABEL unit SOURCES fast_batch_test.cpp LIBS quatref::fast)
+quatref_add_test(fast_batch_test LABEL unit SOURCES fast_batch_test.cpp fast_batch_rotation_test.cpp LIBS quatref::fast)
 # Batched propagation and its vector sin/cos against MPFR, the scalar loop and the golden vectors.
 quatref_add_test(fast_batch_propagate_test LABEL unit
   SOURCES fast_batch_propagate_test.cpp fast_batch_sincos_test.cpp LIBS quatref::fast quatref::reference quatref::subjects)

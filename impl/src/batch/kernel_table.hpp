@@ -21,8 +21,14 @@ using fallback = void (*)(std::size_t first, std::size_t count, const double* co
                           const double* param);
 
 struct kernel_table {
-    kernel normalize;  ///< in: q (4); out: q (4)
-    kernel propagate;  ///< in: q (4), w (3); out: q (4); param: dt
+    kernel normalize;         ///< in: q (4); out: q (4)
+    kernel propagate;         ///< in: q (4), w (3); out: q (4); param: dt
+    kernel product;           ///< in: a (4), b (4); out: q (4)
+    kernel product_accurate;  ///< in: a (4), b (4); out: q (4)
+    kernel rotate;            ///< in: q (4), v (3); out: v (3)
+    kernel rotate_one;        ///< in: v (3); out: v (3); param: R~ (9, row-major), q (4)
+    kernel to_matrix;         ///< in: q (4); out: m (9)
+    kernel from_matrix;       ///< in: m (9); out: q (4)
 };
 
 /// The scalar functions of operations.hpp on elements [first, first + count)
@@ -32,6 +38,18 @@ void fallback_normalize(std::size_t first, std::size_t count, const double* cons
                         const double* param);
 void fallback_propagate(std::size_t first, std::size_t count, const double* const* in, double* const* out,
                         const double* param);
+void fallback_product(std::size_t first, std::size_t count, const double* const* in, double* const* out,
+                      const double* param);
+void fallback_product_accurate(std::size_t first, std::size_t count, const double* const* in, double* const* out,
+                               const double* param);
+void fallback_rotate(std::size_t first, std::size_t count, const double* const* in, double* const* out,
+                     const double* param);
+void fallback_rotate_one(std::size_t first, std::size_t count, const double* const* in, double* const* out,
+                         const double* param);
+void fallback_to_matrix(std::size_t first, std::size_t count, const double* const* in, double* const* out,
+                        const double* param);
+void fallback_from_matrix(std::size_t first, std::size_t count, const double* const* in, double* const* out,
+                          const double* param);
 
 }  // namespace quatref::fast::batch::detail
 

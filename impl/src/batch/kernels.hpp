@@ -11,6 +11,23 @@
 // double*>& out, const double* param).
 // A chunk function stores nothing unless every lane is safe: the fallback then
 // reads the inputs untouched, in place or not.
+//
+// The operations, one header each (this file: drive, normalize; then
+// product.hpp, product_accurate.hpp, rotate.hpp, matrix.hpp, propagate.hpp).
+// Each states, next to its code, the scalar operations it mirrors, the lanes
+// it accepts (the scalar fast path's own range tests, on the same values, so
+// that every lane outside them reaches the scalar function), and its error
+// bound on both paths.
+//
+// FMA. mul_add(a, b, c) is fl(fl(a b) + c) on the portable path and
+// fl(a b + c) on the FMA paths: in the standard model (fl(x op y) =
+// (x op y)(1 + d), |d| <= u) the fused form is the very same expression with
+// the product's d set to 0. A bound proved for every choice of the d's in
+// [-u, u] (Gappa, or a first-order bound summing |coefficient| u over the
+// d's) therefore covers both paths at once — provided a fused product is not
+// also used, rounded, elsewhere in the same result (its d would then be two
+// variables). Each kernel fuses only products it uses once, or fused
+// everywhere; shared squares and cross terms stay separate roundings.
 #pragma once
 
 #include "kernel_table.hpp"
@@ -79,11 +96,24 @@ void normalize(std::size_t n, const double* const* in, double* const* out, const
 }  // namespace
 }  // namespace quatref::fast::batch::QUATREF_BATCH_NS
 
+#include "matrix.hpp"
+#include "product.hpp"
+#include "product_accurate.hpp"
 #include "propagate.hpp"
+#include "rotate.hpp"
 
 namespace quatref::fast::batch::QUATREF_BATCH_NS {
 
 extern const detail::kernel_table table;
-const detail::kernel_table table = {&normalize, &propagate};
+const detail::kernel_table table = {
+    .normalize = &normalize,
+    .propagate = &propagate,
+    .product = &product,
+    .product_accurate = &product_accurate,
+    .rotate = &rotate,
+    .rotate_one = &rotate_one,
+    .to_matrix = &to_matrix,
+    .from_matrix = &from_matrix,
+};
 
 }  // namespace quatref::fast::batch::QUATREF_BATCH_NS

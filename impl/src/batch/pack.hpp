@@ -70,6 +70,13 @@ inline pack mul_add(pack a, pack b, pack c) {
 #endif
 }
 
+/// Whether mul_add() is fused on this path (one rounding) or not (two).
+#if (defined(__AVX512F__) && QUATREF_BATCH_WIDTH == 8) || (defined(__FMA__) && QUATREF_BATCH_WIDTH == 4)
+constexpr bool fused_mul_add = true;
+#else
+constexpr bool fused_mul_add = false;
+#endif
+
 /// The error-free product: p + e == a * b exactly (unless it under- or
 /// overflows): with FMA e = fma(a, b, -p); without, Dekker's product with
 /// Veltkamp's splitting (valid for |a|, |b| below 2^996).
@@ -94,6 +101,14 @@ inline void two_sum(pack a, pack b, pack& s, pack& e) {
     const pack bb = s - a;
     e = (a - (s - bb)) + (b - bb);
 }
+
+/// |v| lane-wise (clears the sign bit: exact, NaN stays NaN).
+inline pack fabs(pack v) { return (pack)((mask)v & (mask{} + 0x7fffffffffffffff)); }
+/// The bit pattern of each lane, and back (no conversion).
+inline mask bits_of(pack v) { return (mask)v; }
+inline pack from_bits(mask m) { return (pack)m; }
+/// A mask or integer vector with every lane equal to v.
+inline mask broadcast_bits(std::int64_t v) { return mask{} + v; }
 
 /// Whether every lane of m is true.
 inline bool all(mask m) {

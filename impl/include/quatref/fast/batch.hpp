@@ -10,11 +10,15 @@
 // or select_isa() overrides it). The binary runs on any x86-64.
 //
 // Results: every element is what the scalar function of operations.hpp
-// returns, within the same budget (vectors/README.md); SIMD paths may round
-// differently (fused multiply-adds), never worse than the budget. Elements
-// outside the fast range (extreme magnitudes, zero, NaN, infinity) are
-// handed to the scalar function one by one, so the edge behaviour is exactly
-// the scalar one.
+// returns, within the same budget (vectors/README.md). Bit for bit the scalar
+// on every ISA: normalize, product_accurate, from_matrix; on the portable
+// path: product, rotate, to_matrix; the AVX2 and AVX-512 paths fuse
+// multiply-adds, never past the budget (the bound of each kernel is derived
+// next to it, in impl/src/batch/). rotate with one quaternion for all vectors
+// applies its matrix, made once to nearly correct rounding: within 4.01 u
+// (budget 15 u), not bitwise the scalar. Elements outside the scalar fast
+// path's range (extreme magnitudes, zero, NaN, infinity) are handed to the
+// scalar function one by one, so the edge behaviour is exactly the scalar one.
 //
 // Invalid input: where the scalar function throws invalid_input, the batch
 // function throws invalid_input whose message names the operation and the
@@ -22,7 +26,8 @@
 // quaternion"). Elements before the chunk (of at most 8) that contains the
 // offending element are written; later ones are not.
 //
-// Aliasing: an output may be the very same arrays as an input (in place);
+// Aliasing: an output may be the very same arrays as an input of the same
+// shape (in place: product's out = a or b, rotate's out = v, normalize);
 // partial overlap is not allowed.
 #pragma once
 
@@ -51,6 +56,19 @@ struct const_vec3s {
     const_vec3s(const vec3s& v) : x(v.x), y(v.y), z(v.z) {}  // NOLINT: implicit on purpose
 };
 
+/// n matrices as nine arrays: m[r][c] holds entry (r, c) of every matrix.
+struct mat3s {
+    double* m[3][3];
+};
+struct const_mat3s {
+    const double* m[3][3];
+    const_mat3s(const double* m00, const double* m01, const double* m02, const double* m10, const double* m11,
+                const double* m12, const double* m20, const double* m21, const double* m22)
+        : m{{m00, m01, m02}, {m10, m11, m12}, {m20, m21, m22}} {}
+    const_mat3s(const mat3s& a)  // NOLINT: implicit on purpose
+        : m{{a.m[0][0], a.m[0][1], a.m[0][2]}, {a.m[1][0], a.m[1][1], a.m[1][2]}, {a.m[2][0], a.m[2][1], a.m[2][2]}} {}
+};
+
 /// The instruction sets the kernels are compiled for.
 enum class isa { portable, avx2_fma, avx512 };
 /// "portable", "avx2", "avx512".
@@ -64,6 +82,23 @@ isa selected_isa();
 /// std::invalid_argument if the CPU cannot run them.
 void select_isa(isa i);
 
+/// out_i = a_i (.) b_i, the Hamilton product (eq. 5; as fast::product). No
+/// domain: NaN and infinity propagate as in fast::product.
+void product(std::size_t n, const_quats a, const_quats b, quats out);
+/// out_i = a_i (.) b_i with every component correctly rounded (as
+/// fast::product_accurate, bit for bit). No domain.
+void product_accurate(std::size_t n, const_quats a, const_quats b, quats out);
+/// out_i = q_i v_i q_i^-1 (eq. 18; as fast::rotate).
+void rotate(std::size_t n, const_quats q, const_vec3s v, vec3s out);
+/// out_i = q v_i q^-1 for one quaternion q (eq. 18; as fast::rotate, within
+/// its budget): q's matrix is made once per call. A q that fast::rotate
+/// refuses is reported as element 0 (n > 0).
+void rotate(std::size_t n, const quat& q, const_vec3s v, vec3s out);
+/// out_i = R(q_i / |q_i|), the active matrix (eq. 20; as fast::to_matrix).
+void to_matrix(std::size_t n, const_quats q, mat3s out);
+/// out_i = the unit quaternion (canonical sign) of the rotation nearest to
+/// m_i (eqs. 21-22; as fast::from_matrix, bit for bit).
+void from_matrix(std::size_t n, const_mat3s m, quats out);
 /// out_i = q_i / |q_i| (as fast::normalize).
 void normalize(std::size_t n, const_quats q, quats out);
 /// out_i = fast::propagate(q_i, w_i, dt): one step of eqs. 26-27 per element,
