@@ -63,6 +63,13 @@ set_tests_properties(vectors.fast_passes_level1 PROPERTIES LABELS vectors)
 # ... and so does it with the accurate product (tools/subjects/fast_accurate.cpp).
 add_test(NAME vectors.fast_accurate_passes_level1 COMMAND $<TARGET_FILE:quatref_cli> check --impl fast-accurate --quiet)
 set_tests_properties(vectors.fast_accurate_passes_level1 PROPERTIES LABELS vectors)
+# ... and so does the batch API (tools/subjects/fast_batch.cpp: n = 1, the padded
+# SIMD chunk) on each ISA's kernels; skipped (77) where the CPU lacks the ISA.
+foreach(isa portable avx2 avx512)
+  add_test(NAME vectors.fast_batch_passes_level1_${isa}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_isa.sh ${isa} $<TARGET_FILE:quatref_cli> check --impl fast-batch --quiet)
+  set_tests_properties(vectors.fast_batch_passes_level1_${isa} PROPERTIES LABELS vectors SKIP_RETURN_CODE 77)
+endforeach()
 # impl/ shares conventions with reference/, never code.
 add_test(NAME impl.independent_of_reference
   COMMAND sh -c "! grep -rnE '#include[[:space:]]*[<\"][^>\"]*(reference|boost)' \"$0\"" ${PROJECT_SOURCE_DIR}/impl)

@@ -70,7 +70,7 @@ double angle_about_z(const std::vector<double>& q) { return 2 * std::atan2(q[3],
 // ---- the registry ------------------------------------------------------------
 
 TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
-    std::vector<std::string> expected = {"reference-double", "naive", "fast", "fast-accurate"};
+    std::vector<std::string> expected = {"reference-double", "naive", "fast", "fast-accurate", "fast-batch"};
 #ifdef QUATREF_SUBJECT_EIGEN
     expected.push_back("eigen");  // built where Eigen 3.4 was found
 #endif

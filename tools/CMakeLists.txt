@@ -13,7 +13,7 @@ target_compile_options(quatref_vectors PRIVATE -ffp-contract=off)
 target_link_libraries(quatref_vectors PUBLIC quatref::reference nlohmann_json::nlohmann_json PRIVATE quatref_warnings)
 
 add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp
-  subjects/fast.cpp subjects/fast_accurate.cpp)
+  subjects/fast.cpp subjects/fast_accurate.cpp subjects/fast_batch.cpp)
 add_library(quatref::subjects ALIAS quatref_subjects)
 target_include_directories(quatref_subjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/subjects)
 target_link_libraries(quatref_subjects PUBLIC quatref::vectors PRIVATE quatref::fast quatref_warnings)

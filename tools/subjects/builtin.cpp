@@ -17,6 +17,7 @@ const entry kBuiltins[] = {
     {naive_adapter::name, &make_naive_subject},
     {"fast", &make_fast_subject},
     {"fast-accurate", &make_fast_accurate_subject},
+    {"fast-batch", &make_fast_batch_subject},
 #ifdef QUATREF_SUBJECT_EIGEN
     {"eigen", &make_eigen_subject},
 #endif

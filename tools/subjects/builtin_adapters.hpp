@@ -82,6 +82,8 @@ std::unique_ptr<subject> make_naive_subject();
 std::unique_ptr<subject> make_fast_subject();
 /// quatref::fast with product_accurate as its product, in fast_accurate.cpp.
 std::unique_ptr<subject> make_fast_accurate_subject();
+/// quatref::fast's batch API (n = 1) where it has the operation, in fast_batch.cpp.
+std::unique_ptr<subject> make_fast_batch_subject();
 #ifdef QUATREF_SUBJECT_EIGEN
 /// Eigen 3.4's Quaterniond, in eigen.cpp (built only where Eigen 3.4 is found).
 std::unique_ptr<subject> make_eigen_subject();

@@ -8,6 +8,8 @@ const std::vector<expectation>& builtin_expectations() {
     static const std::vector<expectation> e = {
         {"fast", "quatref::fast (impl/): must pass every test, extremes included", {}, {}},
         {"fast-accurate", "quatref::fast with the correctly rounded product: must pass every test", {}, {}},
+        {"fast-batch", "quatref::fast's batch API (n = 1, the kernels of the best ISA or QUATREF_FAST_ISA): must pass every test",
+         {}, {}},
         {"reference-double",
          "the plain formulas of the reference in double: sums of squares overflow and underflow",
          {"Huge", "Tiny", "Subnormal", "WideRange", "RandomBits"},
