@@ -145,6 +145,28 @@ TEST_P(SinCosOnEachIsa, OddAndEvenBitwise) {
     EXPECT_TRUE(std::signbit(ns[n - 1]) && ns[n - 1] == 0) << "sin(-0) = " << ns[n - 1];
 }
 
+TEST_P(SinCosOnEachIsa, ShortcutBelowPiOver4IsBitwiseTheReduction) {
+    // sincos.hpp skips the reduction when every lane is below 0.78125 (k = 0,
+    // where it returns r = x, rr = 0 exactly). The same small arguments, once
+    // in chunks of their own and once with a large argument in every chunk
+    // (every other lane: any W >= 2), must give the same bits.
+    const probe_fn probe = probe_of(GetParam());
+    splitmix64 rng{quatref::test::test_seed()};
+    std::vector<double> alone, mixed;
+    for (int i = 0; i < 2000; ++i) {
+        const double x = (i % 3 == 0 ? -1 : 1) * rng.uniform(0, 0.78125);
+        alone.push_back(x), mixed.push_back(1000.0 + i), mixed.push_back(x);
+    }
+    alone.push_back(0.78125), mixed.push_back(-3.0), mixed.push_back(0.78125);
+    std::vector<double> s1(alone.size()), c1(alone.size()), s2(mixed.size()), c2(mixed.size());
+    probe(alone.size(), alone.data(), s1.data(), c1.data());
+    probe(mixed.size(), mixed.data(), s2.data(), c2.data());
+    for (std::size_t i = 0; i < alone.size(); ++i) {
+        EXPECT_TRUE(same_bits(s1[i], s2[2 * i + 1])) << std::hexfloat << alone[i];
+        EXPECT_TRUE(same_bits(c1[i], c2[2 * i + 1])) << std::hexfloat << alone[i];
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Isa, SinCosOnEachIsa, ::testing::Values(b::isa::portable, b::isa::avx2_fma, b::isa::avx512),
                          [](const auto& info) { return std::string(b::isa_name(info.param)); });
 

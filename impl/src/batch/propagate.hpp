@@ -70,8 +70,12 @@ inline bool propagate_chunk(const lanes<7, const double*>& a, const lanes<4, dou
     if (!all(rate_ok & q_ok)) return false;
 
     const trig::sin_cos sc = trig::sincos(h);
-    // 0/0 in the lanes with h = 0 is discarded by the select.
-    const pack sinc = select(abs(h) < broadcast(0x1p-26), broadcast(1.0) - h * h / broadcast(6.0), sc.s / h);
+    // sinc as the scalar's: the series below 2^-26 (its division only when a
+    // lane needs it: zero and tiny rates, the padding); 0/0 in the lanes with
+    // h = 0 is discarded by the select.
+    const mask series = abs(h) < broadcast(0x1p-26);
+    pack sinc = sc.s / h;
+    if (!all(~series)) sinc = select(series, broadcast(1.0) - h * h / broadcast(6.0), sinc);
     const pack f = broadcast(dt / 2) * sinc;
     const pack c = sc.c, px = f * wx, py = f * wy, pz = f * wz;
 

@@ -1,8 +1,10 @@
 // quatref::fast batch — sin and cos of W lanes at once, for the propagation
 // kernel (propagate.hpp, eqs. 26-27: cos and sin of the half-angle |w| dt/2).
-// No libm call, no branch on the data: Cody-Waite reduction by pi/2 into a
+// No libm call and no branch on a lane: Cody-Waite reduction by pi/2 into a
 // double-double remainder, the fdlibm kernels on [-pi/4, pi/4] for both
-// functions, and the quadrant chosen with masks.
+// functions, and the quadrant chosen with masks. (One branch per chunk: when
+// every lane is below pi/4 the reduction and the selects are skipped, which
+// gives the same bits; tests/fast_batch_sincos_test.cpp checks it.)
 //
 // Same rules as pack.hpp: included (through propagate.hpp) by one translation
 // unit per ISA, so everything has internal linkage (an unnamed namespace).
@@ -83,22 +85,30 @@ struct sin_cos {
 };
 
 /// sin and cos of every lane of x, |x| <= max_arg (see the top of the file).
-inline sin_cos sincos(pack x) {
+__attribute__((always_inline)) inline sin_cos sincos(pack x) {
     const pack a = abs(x);
-    // k = round(a 2/pi): adding 1.5 2^52 rounds to an integer (ulp 1 there) and
-    // leaves k in the low bits of the sum; subtracting it back is exact.
-    const pack magic = broadcast(0x1.8p52);
-    const pack shifted = a * broadcast(inv_pio2) + magic;
-    const pack k = shifted - magic;
-    const mask quadrant = (mask)shifted;  // k mod 4 in the two lowest bits
+    pack r = a, rr = pack{};
+    mask quadrant = splat(0);
+    // When every lane is below 0.78125 < pi/4, k = 0 and the reduction below
+    // returns r = a, rr = 0 and quadrant 0 exactly: skipped (a shortcut with
+    // bitwise the same results; typical propagation steps take it).
+    const bool reduce = !all(a <= broadcast(0.78125));
+    if (reduce) {
+        // k = round(a 2/pi): adding 1.5 2^52 rounds to an integer (ulp 1 there)
+        // and leaves k in the low bits of the sum; subtracting it is exact.
+        const pack magic = broadcast(0x1.8p52);
+        const pack shifted = a * broadcast(inv_pio2) + magic;
+        const pack k = shifted - magic;
+        quadrant = (mask)shifted;  // k mod 4 in the two lowest bits
 
-    const pack r1 = a - k * broadcast(P1);
-    pack s2, e2, s3, e3;
-    two_sum(r1, -(k * broadcast(P2)), s2, e2);
-    two_sum(s2, -(k * broadcast(P3)), s3, e3);
-    const pack tail = (e2 + e3) - k * broadcast(P3t);
-    const pack r = s3 + tail;
-    const pack rr = tail - (r - s3);
+        const pack r1 = a - k * broadcast(P1);
+        pack s2, e2, s3, e3;
+        two_sum(r1, -(k * broadcast(P2)), s2, e2);
+        two_sum(s2, -(k * broadcast(P3)), s3, e3);
+        const pack tail = (e2 + e3) - k * broadcast(P3t);
+        r = s3 + tail;
+        rr = tail - (r - s3);
+    }
 
     // __kernel_sin(r, rr, 1) and __kernel_cos(r, rr).
     const pack z = r * r, w = z * z;
@@ -113,10 +123,13 @@ inline sin_cos sincos(pack x) {
     const pack cos_r = one_minus + (((broadcast(1.0) - one_minus) - hz) + (z * cr - r * rr));
 
     // Quadrant k mod 4: sin x = sin r, cos r, -sin r, -cos r; cos x = cos r,
-    // -sin r, -cos r, sin r; and sin(-a) = -sin a.
+    // -sin r, -cos r, sin r; and sin(-a) = -sin a. (Without the reduction
+    // every lane is in quadrant 0, and the selects change nothing.)
     const mask sign_bit = splat(INT64_MIN);
+    const mask x_sign = (mask)x & sign_bit;
+    if (!reduce) return {(pack)((mask)sin_r ^ x_sign), cos_r};
     const mask odd = (quadrant & splat(1)) != splat(0);
-    const mask sin_negative = (((quadrant & splat(2)) != splat(0)) & sign_bit) ^ ((mask)x & sign_bit);
+    const mask sin_negative = (((quadrant & splat(2)) != splat(0)) & sign_bit) ^ x_sign;
     const mask cos_negative = (((quadrant + splat(1)) & splat(2)) != splat(0)) & sign_bit;
     const pack s = select(odd, cos_r, sin_r), c = select(odd, sin_r, cos_r);
     return {(pack)((mask)s ^ sin_negative), (pack)((mask)c ^ cos_negative)};
