@@ -23,6 +23,9 @@ if(benchmark_FOUND AND Eigen3_FOUND AND GLM_INCLUDE_DIR)
   add_executable(quatref_fast_bench bench/fast_bench.cpp)
   target_include_directories(quatref_fast_bench SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
   target_link_libraries(quatref_fast_bench PRIVATE quatref::fast Eigen3::Eigen benchmark::benchmark)
+  # Batched propagation against the plain loops (impl/bench/propagate_report prints the table).
+  add_executable(quatref_fast_propagate_bench bench/propagate_bench.cpp)
+  target_link_libraries(quatref_fast_propagate_bench PRIVATE quatref::fast benchmark::benchmark quatref_warnings)
   # The same benchmark with every library compiled for x86-64-v3 (AVX2, FMA):
   # the single-call functions are inline and follow the caller's target flags.
   # Runs only on such a CPU; the library itself stays baseline.
