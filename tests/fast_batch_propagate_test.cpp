@@ -170,7 +170,8 @@ TEST_P(PropagateOnEachIsa, ZeroAndTinyRates) {
     // p = [1, (dt/2) w] exactly as the scalar's p. On the portable path the
     // product is the scalar's, operation for operation: bitwise equal. With
     // FMA only the product's roundings differ: at most 4.03125 u |q||p| each.
-    // At w = 0, p = [1, 0, 0, 0] and every path returns q itself.
+    // At w = 0, p = [1, 0, 0, 0] and every path returns q itself. All within
+    // budget against the closed form.
     splitmix64 g{quatref::test::test_seed()};
     for (double dt : {1.0 / 200, 1.0}) {
         std::vector<step> in;
@@ -182,6 +183,7 @@ TEST_P(PropagateOnEachIsa, ZeroAndTinyRates) {
         const std::vector<f::quat> got = run_batch(in, dt);
         for (std::size_t i = 0; i < in.size(); ++i) {
             const f::quat want = f::propagate(in[i].q, in[i].w, dt);
+            EXPECT_LE(normwise_error(got[i], exact_step(in[i], dt), in[i].q), budget(in[i], dt)) << str(in[i], dt);
             const bool zero = in[i].w.x == 0 && in[i].w.y == 0 && in[i].w.z == 0;
             if (zero) {
                 EXPECT_TRUE(got[i].w == in[i].q.w && got[i].x == in[i].q.x && got[i].y == in[i].q.y &&

@@ -96,9 +96,9 @@ void propagate(std::size_t n, const double* const* in, double* const* out, const
 }  // namespace
 
 /// Not part of the API: sin and cos of this ISA's sincos.hpp on n arguments
-/// with |x_i| <= 2^20, for the accuracy test and the benchmark
-/// (tests/fast_batch_propagate_test.cpp declares it). Not inline, and in the
-/// ISA's own namespace: one distinct symbol per ISA, no ODR conflict.
+/// with |x_i| <= 2^20, for the accuracy tests (declared in
+/// tests/support/propagate_support.hpp). Not inline, and in the ISA's own
+/// namespace: one distinct symbol per ISA, no ODR conflict.
 void sincos_probe(std::size_t n, const double* x, double* s, double* c);
 void sincos_probe(std::size_t n, const double* x, double* s, double* c) {
     for (std::size_t i = 0; i < n; i += W) {
