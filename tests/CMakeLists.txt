@@ -106,7 +106,8 @@ target_compile_definitions(fast_batch_propagate_test PRIVATE QUATREF_SOURCE_DIR=
 quatref_add_test(fast_simd_paths_test LABEL unit SOURCES fast_simd_paths_test.cpp LIBS quatref::fast)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   add_executable(fast_simd_paths_v3_test fast_simd_paths_test.cpp)
-  target_compile_options(fast_simd_paths_v3_test PRIVATE -march=x86-64-v3)
+  # -ffp-contract=off: the specification as written (gcc would fuse it with FMA).
+  target_compile_options(fast_simd_paths_v3_test PRIVATE -march=x86-64-v3 -ffp-contract=off)
   target_include_directories(fast_simd_paths_v3_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(fast_simd_paths_v3_test PRIVATE quatref::fast GTest::gtest_main quatref_warnings)
   add_test(NAME fast_simd_paths_v3_test

@@ -19,6 +19,7 @@
 // Randomised tests draw from the reference's SplitMix64 (Steele, Lea & Flood
 // 2014) seeded by quatref::test::test_seed(); replay with QUATREF_SEED=<seed>.
 #include <quatref/fast/accurate.hpp>
+#include <quatref/fast/operations.hpp>
 #include <quatref/reference.hpp>
 #include <quatref/reference/random.hpp>
 

@@ -78,7 +78,8 @@
 // and a C library call otherwise.
 #pragma once
 
-#include "operations.hpp"
+#include "product_kernels.hpp"
+#include "types.hpp"
 
 #include <array>
 #include <bit>
@@ -222,7 +223,7 @@ inline quat product_accurate(const quat& a, const quat& b) {
     };
     if (c[0].in_range && c[1].in_range && c[2].in_range && c[3].in_range)
         return {c[0].value, c[1].value, c[2].value, c[3].value};
-    const quat plain = product(a, b);
+    const quat plain = detail::product_simd(a, b);  // = product(a, b) of operations.hpp
     return {c[0].in_range ? c[0].value : plain.w, c[1].in_range ? c[1].value : plain.x,
             c[2].in_range ? c[2].value : plain.y, c[3].in_range ? c[3].value : plain.z};
 }

@@ -9,6 +9,7 @@
 // conventions, no shared code. Equation numbers are the design document's.
 #pragma once
 
+#include "accurate.hpp"
 #include "product_kernels.hpp"
 #include "types.hpp"
 
@@ -64,7 +65,9 @@ inline scaled_quat scaled(const quat& q, const char* op) {
     return scaled_unchecked(q);
 }
 
-inline double sum_sq(const quat& s) { return s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z; }
+/// |s|^2 as (w^2 + x^2) + (y^2 + z^2): two roundings fewer on the longest path
+/// than left to right (relative error gamma_3 instead of gamma_4).
+inline double sum_sq(const quat& s) { return (s.w * s.w + s.x * s.x) + (s.y * s.y + s.z * s.z); }
 
 /// The fast path's range for a sum of squares: no square can have overflowed,
 /// and any square that underflowed is negligible against the sum. NaN and
@@ -374,10 +377,19 @@ inline quat slerp(const quat& a, const quat& b, double t) {
     const double f = std::sin(th) / vn;
     return product(p, quat{std::cos(th), f * d.x, f * d.y, f * d.z});
 }
-/// The angle in [0, pi] of a^-1 (.) b, double cover folded.
+/// The angle in [0, pi] of a^-1 (.) b, double cover folded: 2 atan2(|vec d|,
+/// |d.w|) with d = a* (.) b, which does not depend on |a| or |b| (no
+/// normalisation, so no rounding of its own), d from the accurate product
+/// (accurate.hpp: correctly rounded components); an input outside the safe
+/// range is first scaled by a power of two (exact).
 inline double angle_between(const quat& a, const quat& b) {
-    const quat d = product(conjugate(detail::unit_by_reciprocal(a, "angle_between")),
-                           detail::unit_by_reciprocal(b, "angle_between"));
+    const auto in_range = [](const quat& q, const char* op) {
+        detail::require_direction(q, op);
+        return detail::safe_sum_of_squares(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z)
+                   ? q
+                   : detail::scaled_unchecked(q).s;
+    };
+    const quat d = product_accurate(conjugate(in_range(a, "angle_between")), in_range(b, "angle_between"));
     return 2 * std::atan2(detail::length({d.x, d.y, d.z}), std::fabs(d.w));
 }
 
