@@ -103,7 +103,7 @@ ld norms(const f::quat& a, const f::quat& c) {
     return std::sqrt(na * nc);
 }
 
-/// The FMA paths' bound (product.hpp): gamma_4 sum |t| <= 4.0000001 u |a||b|
+/// The FMA paths' bound (product.hpp): gamma_3 sum |t| <= 3.0000001 u |a||b|
 /// against the exact component, plus 2^-1073 for underflow. The exact value
 /// is taken as product_accurate's, correctly rounded in this range (off by at
 /// most u |acc| from the exact, and 2^-1073 more for tiny products,
@@ -114,7 +114,7 @@ ld norms(const f::quat& a, const f::quat& c) {
     const ld scale = norms(a, c);
     const auto g = arr(got), x = arr(acc);
     for (int k = 0; k < 4; ++k) {
-        const ld tol = 4.0000001L * u * scale + ld(u) * std::fabs(ld(x[k])) + 2 * 0x1p-1073L;
+        const ld tol = 3.0000001L * u * scale + ld(u) * std::fabs(ld(x[k])) + 2 * 0x1p-1073L;
         if (!(std::fabs(ld(g[k]) - ld(x[k])) <= tol))
             return ::testing::AssertionFailure() << "element " << i << ", component " << k << ": got " << show(g)
                                                  << ", accurate " << show(x);

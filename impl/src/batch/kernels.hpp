@@ -36,21 +36,39 @@
 namespace quatref::fast::batch::QUATREF_BATCH_NS {
 namespace {
 
-/// Pointers to the current chunk of each array.
+/// Pointers to the current chunk of each array: p[k] is array k's base plus
+/// the chunk's offset. (Kept as bases and one offset, not as N pointers
+/// rebuilt per chunk: the compiler then addresses base + offset in registers
+/// instead of vectorising the pointer arithmetic and extracting each lane.)
 template <int N, class P>
 struct lanes {
-    P p[N];
+    struct pointers {
+        P base[N];
+        std::size_t offset;
+        [[gnu::always_inline]] P operator[](int k) const { return base[k] + offset; }
+    } p;
+};
+
+/// A chunk function as a type: drive's loop then calls it directly and inlines
+/// it (a function pointer is an indirect call per chunk, through memory).
+template <auto Chunk>
+struct chunk_fn {
+    template <class In, class Out>
+    [[gnu::always_inline]] bool operator()(const In& in, const Out& out, const double* param) const {
+        return Chunk(in, out, param);
+    }
 };
 
 template <int NI, int NO, class Chunk>
 void drive(std::size_t n, const double* const* in, double* const* out, const double* param, const double (&pad)[NI],
            Chunk chunk, detail::fallback fallback) {
+    lanes<NI, const double*> a;
+    lanes<NO, double*> r;
+    for (int k = 0; k < NI; ++k) a.p.base[k] = in[k];
+    for (int k = 0; k < NO; ++k) r.p.base[k] = out[k];
     std::size_t i = 0;
     for (; i + W <= n; i += W) {
-        lanes<NI, const double*> a;
-        lanes<NO, double*> r;
-        for (int k = 0; k < NI; ++k) a.p[k] = in[k] + i;
-        for (int k = 0; k < NO; ++k) r.p[k] = out[k] + i;
+        a.p.offset = r.p.offset = i;
         if (!chunk(a, r, param)) fallback(i, W, in, out, param);
     }
     if (i == n) return;
@@ -58,13 +76,12 @@ void drive(std::size_t n, const double* const* in, double* const* out, const dou
     const std::size_t m = n - i;
     alignas(64) double tin[NI][W];
     alignas(64) double tout[NO][W];
-    lanes<NI, const double*> a;
-    lanes<NO, double*> r;
     for (int k = 0; k < NI; ++k) {
         for (int l = 0; l < W; ++l) tin[k][l] = static_cast<std::size_t>(l) < m ? in[k][i + l] : pad[k];
-        a.p[k] = tin[k];
+        a.p.base[k] = tin[k];
     }
-    for (int k = 0; k < NO; ++k) r.p[k] = tout[k];
+    for (int k = 0; k < NO; ++k) r.p.base[k] = tout[k];
+    a.p.offset = r.p.offset = 0;
     if (chunk(a, r, param)) {
         for (int k = 0; k < NO; ++k)
             for (std::size_t l = 0; l < m; ++l) out[k][i + l] = tout[k][l];
@@ -80,7 +97,7 @@ inline mask safe_sum_of_squares(pack n2) { return (n2 >= broadcast(0x1p-900)) & 
 
 // ---- normalize: q / sqrt(|q|^2), the scalar fast path's operations in the
 // same order (so the same roundings: bitwise equal to fast::normalize).
-inline bool normalize_chunk(const lanes<4, const double*>& a, const lanes<4, double*>& r, const double*) {
+[[gnu::always_inline]] inline bool normalize_chunk(const lanes<4, const double*>& a, const lanes<4, double*>& r, const double*) {
     const pack w = load(a.p[0]), x = load(a.p[1]), y = load(a.p[2]), z = load(a.p[3]);
     const pack n2 = w * w + x * x + y * y + z * z;
     if (!all(safe_sum_of_squares(n2))) return false;
@@ -90,7 +107,7 @@ inline bool normalize_chunk(const lanes<4, const double*>& a, const lanes<4, dou
 }
 void normalize(std::size_t n, const double* const* in, double* const* out, const double* param) {
     static constexpr double pad[4] = {1, 0, 0, 0};
-    drive<4, 4>(n, in, out, param, pad, normalize_chunk, &detail::fallback_normalize);
+    drive<4, 4>(n, in, out, param, pad, chunk_fn<normalize_chunk>{}, &detail::fallback_normalize);
 }
 
 }  // namespace

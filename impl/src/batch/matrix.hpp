@@ -34,7 +34,7 @@
 namespace quatref::fast::batch::QUATREF_BATCH_NS {
 namespace {
 
-inline bool to_matrix_chunk(const lanes<4, const double*>& in, const lanes<9, double*>& out, const double*) {
+[[gnu::always_inline]] inline bool to_matrix_chunk(const lanes<4, const double*>& in, const lanes<9, double*>& out, const double*) {
     const pack w = load(in.p[0]), x = load(in.p[1]), y = load(in.p[2]), z = load(in.p[3]);
     const pack ww = w * w, xx = x * x, yy = y * y, zz = z * z;
     const pack n2 = ((ww + xx) + yy) + zz;
@@ -56,10 +56,10 @@ inline bool to_matrix_chunk(const lanes<4, const double*>& in, const lanes<9, do
 }
 void to_matrix(std::size_t n, const double* const* in, double* const* out, const double* param) {
     static constexpr double pad[4] = {1, 0, 0, 0};
-    drive<4, 9>(n, in, out, param, pad, to_matrix_chunk, &detail::fallback_to_matrix);
+    drive<4, 9>(n, in, out, param, pad, chunk_fn<to_matrix_chunk>{}, &detail::fallback_to_matrix);
 }
 
-inline bool from_matrix_chunk(const lanes<9, const double*>& in, const lanes<4, double*>& out, const double*) {
+[[gnu::always_inline]] inline bool from_matrix_chunk(const lanes<9, const double*>& in, const lanes<4, double*>& out, const double*) {
     const pack m00 = load(in.p[0]), m01 = load(in.p[1]), m02 = load(in.p[2]);
     const pack m10 = load(in.p[3]), m11 = load(in.p[4]), m12 = load(in.p[5]);
     const pack m20 = load(in.p[6]), m21 = load(in.p[7]), m22 = load(in.p[8]);
@@ -99,7 +99,7 @@ inline bool from_matrix_chunk(const lanes<9, const double*>& in, const lanes<4, 
 }
 void from_matrix(std::size_t n, const double* const* in, double* const* out, const double* param) {
     static constexpr double pad[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    drive<9, 4>(n, in, out, param, pad, from_matrix_chunk, &detail::fallback_from_matrix);
+    drive<9, 4>(n, in, out, param, pad, chunk_fn<from_matrix_chunk>{}, &detail::fallback_from_matrix);
 }
 
 }  // namespace

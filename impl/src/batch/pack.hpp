@@ -110,11 +110,58 @@ inline pack from_bits(mask m) { return (pack)m; }
 /// A mask or integer vector with every lane equal to v.
 inline mask broadcast_bits(std::int64_t v) { return mask{} + v; }
 
-/// Whether every lane of m is true.
+/// Lane-wise minimum and maximum of values that are not NaN (with a NaN the
+/// result is unspecified).
+inline pack lane_min(pack a, pack b) {
+#if defined(__AVX512F__) && QUATREF_BATCH_WIDTH == 8
+    return (pack)_mm512_maskz_min_pd(0xFF, (__m512d)a, (__m512d)b);  // maskz: see sqrt
+#elif defined(__AVX__) && QUATREF_BATCH_WIDTH == 4
+    return (pack)_mm256_min_pd((__m256d)a, (__m256d)b);
+#elif defined(__SSE2__) && QUATREF_BATCH_WIDTH == 2
+    return (pack)_mm_min_pd((__m128d)a, (__m128d)b);
+#else
+    pack r;
+    for (int i = 0; i < W; ++i) r[i] = a[i] < b[i] ? a[i] : b[i];
+    return r;
+#endif
+}
+inline pack lane_max(pack a, pack b) {
+#if defined(__AVX512F__) && QUATREF_BATCH_WIDTH == 8
+    return (pack)_mm512_maskz_max_pd(0xFF, (__m512d)a, (__m512d)b);
+#elif defined(__AVX__) && QUATREF_BATCH_WIDTH == 4
+    return (pack)_mm256_max_pd((__m256d)a, (__m256d)b);
+#elif defined(__SSE2__) && QUATREF_BATCH_WIDTH == 2
+    return (pack)_mm_max_pd((__m128d)a, (__m128d)b);
+#else
+    pack r;
+    for (int i = 0; i < W; ++i) r[i] = a[i] > b[i] ? a[i] : b[i];
+    return r;
+#endif
+}
+/// Lane-wise minimum of signed 64-bit integers.
+inline mask lane_min(mask a, mask b) {
+#if defined(__AVX512F__) && QUATREF_BATCH_WIDTH == 8
+    return (mask)_mm512_maskz_min_epi64(0xFF, (__m512i)a, (__m512i)b);
+#else
+    const mask lt = a < b;
+    return (a & lt) | (b & ~lt);
+#endif
+}
+
+/// Whether every lane of m is true (lanes are all-ones or zero: the sign bit
+/// decides).
 inline bool all(mask m) {
+#if defined(__AVX512DQ__) && QUATREF_BATCH_WIDTH == 8
+    return _mm512_movepi64_mask((__m512i)m) == 0xFF;
+#elif defined(__AVX__) && QUATREF_BATCH_WIDTH == 4
+    return _mm256_movemask_pd((__m256d)m) == 0xF;
+#elif defined(__SSE2__) && QUATREF_BATCH_WIDTH == 2
+    return _mm_movemask_pd((__m128d)m) == 0x3;
+#else
     std::int64_t r = -1;
     for (int i = 0; i < W; ++i) r &= m[i];
     return r != 0;
+#endif
 }
 /// Lane-wise m ? a : b.
 inline pack select(mask m, pack a, pack b) {

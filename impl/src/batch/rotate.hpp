@@ -44,7 +44,7 @@ inline mask rotate_safe_vector(pack vx, pack vy, pack vz) {
     return (av >= broadcast(0x1p-900)) & (av <= broadcast(0x1p900));
 }
 
-inline bool rotate_chunk(const lanes<7, const double*>& in, const lanes<3, double*>& out, const double*) {
+[[gnu::always_inline]] inline bool rotate_chunk(const lanes<7, const double*>& in, const lanes<3, double*>& out, const double*) {
     const pack w = load(in.p[0]), x = load(in.p[1]), y = load(in.p[2]), z = load(in.p[3]);
     const pack vx = load(in.p[4]), vy = load(in.p[5]), vz = load(in.p[6]);
     const pack n2 = ((w * w + x * x) + y * y) + z * z;
@@ -61,10 +61,10 @@ inline bool rotate_chunk(const lanes<7, const double*>& in, const lanes<3, doubl
 }
 void rotate(std::size_t n, const double* const* in, double* const* out, const double* param) {
     static constexpr double pad[7] = {1, 0, 0, 0, 1, 0, 0};
-    drive<7, 3>(n, in, out, param, pad, rotate_chunk, &detail::fallback_rotate);
+    drive<7, 3>(n, in, out, param, pad, chunk_fn<rotate_chunk>{}, &detail::fallback_rotate);
 }
 
-inline bool rotate_one_chunk(const lanes<3, const double*>& in, const lanes<3, double*>& out, const double* m) {
+[[gnu::always_inline]] inline bool rotate_one_chunk(const lanes<3, const double*>& in, const lanes<3, double*>& out, const double* m) {
     const pack vx = load(in.p[0]), vy = load(in.p[1]), vz = load(in.p[2]);
     if (!all(rotate_safe_vector(vx, vy, vz))) return false;
     for (int i = 0; i < 3; ++i) {
@@ -75,7 +75,7 @@ inline bool rotate_one_chunk(const lanes<3, const double*>& in, const lanes<3, d
 }
 void rotate_one(std::size_t n, const double* const* in, double* const* out, const double* param) {
     static constexpr double pad[3] = {1, 0, 0};
-    drive<3, 3>(n, in, out, param, pad, rotate_one_chunk, &detail::fallback_rotate_one);
+    drive<3, 3>(n, in, out, param, pad, chunk_fn<rotate_one_chunk>{}, &detail::fallback_rotate_one);
 }
 
 }  // namespace
