@@ -116,6 +116,18 @@ quat shepperd_of_nearest(const mat3& m, const char* op) {
 }  // namespace
 
 mat3 nearest_rotation(const mat3& m) { return nearest_rotation_as(m, "nearest_rotation"); }
+
+namespace detail {
+vec3 rotate_careful(const quat& q, const vec3& v) {
+    const quat s = scaled(q, "rotate").s;
+    require_finite(v, "rotate");
+    const double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
+    if (m == 0) return v;
+    const int k = std::ilogb(m);
+    const vec3 r = rotate_sandwich(s, {std::ldexp(v.x, -k), std::ldexp(v.y, -k), std::ldexp(v.z, -k)});
+    return {std::ldexp(r.x, k), std::ldexp(r.y, k), std::ldexp(r.z, k)};
+}
+}  // namespace detail
 /// Shepperd on m itself; the caller checks that the answer is unit.
 quat shepperd_direct(const mat3& r) {
     // On the active matrix R = A^T: 4 q0 qi from R[k][j] - R[j][k], pairs from sums.

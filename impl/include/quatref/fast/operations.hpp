@@ -239,19 +239,19 @@ inline vec3 rotate_sandwich(const quat& q, const vec3& v) {
 /// (detail::rotate_sandwich, proven within the 15 u budget); q and v are
 /// scaled by powers of two (exactly: the rotation does not depend on |q|, and
 /// is linear in v) when their squares or products would leave the safe range.
+namespace detail {
+/// rotate() outside the fast range: scaled q and v, refusals (src/fast.cpp:
+/// compiled once, out of the callers' hot loops).
+vec3 rotate_careful(const quat& q, const vec3& v);
+}  // namespace detail
 inline vec3 rotate(const quat& q, const vec3& v) {
     const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
     // |v| in [2^-900, 2^900]: no product underflows to lose digits, none overflows.
-    // NaN and infinity fail both tests and are refused below.
+    // NaN and infinity fail both tests and are refused by the careful path.
     const double av = std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z);
-    if (detail::safe_sum_of_squares(q2) && av >= 0x1p-900 && av <= 0x1p900) return detail::rotate_sandwich(q, v);
-    const quat s = detail::scaled(q, "rotate").s;
-    detail::require_finite(v, "rotate");
-    const double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
-    if (m == 0) return v;
-    const int k = std::ilogb(m);
-    const vec3 r = detail::rotate_sandwich(s, {std::ldexp(v.x, -k), std::ldexp(v.y, -k), std::ldexp(v.z, -k)});
-    return {std::ldexp(r.x, k), std::ldexp(r.y, k), std::ldexp(r.z, k)};
+    if (detail::safe_sum_of_squares(q2) && av >= 0x1p-900 && av <= 0x1p900) [[likely]]
+        return detail::rotate_sandwich(q, v);
+    return detail::rotate_careful(q, v);
 }
 /// The passive rotation q^-1 v q = A(q) v.
 inline vec3 rotate_passive(const quat& q, const vec3& v) { return rotate(conjugate(q), v); }
