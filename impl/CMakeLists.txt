@@ -23,6 +23,10 @@ if(benchmark_FOUND AND Eigen3_FOUND AND GLM_INCLUDE_DIR)
   add_executable(quatref_fast_bench bench/fast_bench.cpp)
   target_include_directories(quatref_fast_bench SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
   target_link_libraries(quatref_fast_bench PRIVATE quatref::fast Eigen3::Eigen benchmark::benchmark)
+  # The batch API (SoA, every ISA of this CPU) against Eigen's and the scalar
+  # loops, with the streaming bandwidth; impl/bench/report prints the table.
+  add_executable(quatref_fast_batch_bench bench/batch_bench.cpp)
+  target_link_libraries(quatref_fast_batch_bench PRIVATE quatref::fast Eigen3::Eigen benchmark::benchmark quatref_warnings)
   # Batched propagation against the plain loops (impl/bench/propagate_report prints the table).
   add_executable(quatref_fast_propagate_bench bench/propagate_bench.cpp)
   target_link_libraries(quatref_fast_propagate_bench PRIVATE quatref::fast benchmark::benchmark quatref_warnings)
