@@ -9,9 +9,11 @@
 // order (vectors/proofs/to_matrix_*.g): 11.05 u per diagonal and 8.04 u per
 // off-diagonal entry (budget 12 u, vectors/README.md#to_matrix).
 // FMA paths: the diagonal is the same operations (the squares are shared by
-// n2, d and R_ii, so they are not fused); the six off-diagonal v_i v_j are
-// fused, each used only there: to_matrix_offdiag.g's expression with that
-// product's rounding p1 = 0 (kernels.hpp, "FMA"), so the same 8.04 u.
+// n2, d and R_ii, so they are not fused); the products v_i v_j of the six
+// off-diagonal entries are fused wherever they occur (each in two entries,
+// which the proof bounds one at a time; w v_k stays rounded and shared): each
+// entry is to_matrix_offdiag.g's expression with its product's rounding
+// p1 = 0 (kernels.hpp, "FMA"), so the same 8.04 u.
 // Lanes: n2 in [2^-900, 2^900] (the scalar's safe_sum_of_squares test on the
 // same n2); others go to fast::to_matrix (scaling, or invalid_input).
 //

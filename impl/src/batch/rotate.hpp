@@ -13,10 +13,10 @@
 // (the inverse's 5.02 u per component, the two products' per-component bounds
 // of product_w.g and product_vec.g, composed): at most 14.68 u |v| per
 // component, budget 15 u (vectors/README.md#rotate).
-// FMA paths: in t and in vec(t (.) qi) the first product of each sum of two
-// and the first two of t.w are fused (mul_add); every product occurs in one
-// component only, so each product's bound is its proof's expression with that
-// rounding set to 0 (kernels.hpp, "FMA"), the inverse is the same four
+// FMA paths: two of the three products of each component of t and two of the
+// four of each output component are fused (mul_add); every product occurs in
+// one component only, so each product's bound is its proof's expression with
+// those roundings set to 0 (kernels.hpp, "FMA"), the inverse is the same four
 // divisions, and the chain's 14.68 u holds unchanged.
 // Lanes (as fast::rotate, in its order of operations): n2 in [2^-900, 2^900]
 // (detail::safe_sum_of_squares) and |vx| + |vy| + |vz| in [2^-900, 2^900]; any
