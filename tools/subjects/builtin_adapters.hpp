@@ -1,6 +1,7 @@
 // quatref vectors — the static adapters of the built-in subjects (subject.hpp),
 // exposed so that tests can call them directly as well as through
-// make_builtin_subject(). Definitions: reference_double.cpp, naive.cpp.
+// make_builtin_subject(). Definitions: reference_double.cpp, naive.cpp; the
+// factories of the others in their own files.
 #pragma once
 
 #include "subject.hpp"
