@@ -40,10 +40,10 @@
 //   P(h) against P: [cos h, sin h n] is P turned by |h - H| <= 3.5u |H|, and
 //      the factor H/h adds 3.5u |sin h|.
 //   So |p - P| <= (3.5 |H| + 3.5 + 3 + E_c + E_s) u <= (3.5 |H| + 8.5) u.
-//   Product (eq. 5): 4.03125 u |q||p| (the product budget, machine-checked
-//      for this order of operations without FMA; with FMA each of the four
-//      products of a component takes at most as many roundings as without —
-//      4, 3, 2, 1 against 4, 4, 3, 2 — so the same first-order bound holds).
+//   Product (eq. 5): pairwise sums (t0 + t1) + (t2 + t3), every product
+//      through at most three roundings (fewer where mul_add fuses it), so at
+//      most gamma_3 |q||p| <= 3.0000001 u |q||p|, below the product budget
+//      4.03125 u used here.
 //   |q (.) (p - P)| = |q||p - P| (the norm is multiplicative), so
 //      |out - q (.) P| <= (3.5 |H| + 12.6) u |q|,
 // inside propagate's budget 16 + 2 |w| dt = 16 + 4 |H| (vectors/README.md,
@@ -79,12 +79,13 @@ inline bool propagate_chunk(const lanes<7, const double*>& a, const lanes<4, dou
     const pack f = broadcast(dt / 2) * sinc;
     const pack c = sc.c, px = f * wx, py = f * wy, pz = f * wz;
 
-    // q (.) [c, px, py, pz], eq. 5, each component summed left to right as
-    // product() does: mul_add(a, b, s) = s + a b.
-    store(r.p[0], mul_add(-qz, pz, mul_add(-qy, py, mul_add(-qx, px, qw * c))));
-    store(r.p[1], mul_add(-qz, py, mul_add(qy, pz, mul_add(qx, c, qw * px))));
-    store(r.p[2], mul_add(qz, px, mul_add(qy, c, mul_add(-qx, pz, qw * py))));
-    store(r.p[3], mul_add(qz, c, mul_add(-qy, px, mul_add(qx, py, qw * pz))));
+    // q (.) [c, px, py, pz], eq. 5, each component the pairwise sum
+    // (t0 + t1) + (t2 + t3) of product() (product_kernels.hpp); mul_add(a, b, s)
+    // = s + a b, and s + a b is a b + s, so the portable path is product()'s.
+    store(r.p[0], mul_add(-qx, px, qw * c) + mul_add(-qz, pz, (-qy) * py));
+    store(r.p[1], mul_add(qx, c, qw * px) + mul_add(-qz, py, qy * pz));
+    store(r.p[2], mul_add(-qx, pz, qw * py) + mul_add(qz, px, qy * c));
+    store(r.p[3], mul_add(qx, py, qw * pz) + mul_add(qz, c, (-qy) * px));
     return true;
 }
 
