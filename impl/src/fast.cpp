@@ -168,6 +168,6 @@ quat from_matrix(const mat3& m) {
 }
 quat from_matrix_passive(const mat3& a) { return shepperd_of_nearest(transpose(a), "from_matrix_passive"); }
 
-const char* version() { return "quatref::fast 0.1.0 (scalar)"; }
+const char* version() { return "quatref::fast 0.2.0 (single calls; batch kernels portable, avx2, avx512)"; }
 
 }  // namespace quatref::fast
