@@ -113,6 +113,15 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   add_test(NAME fast_simd_paths_v3_test
     COMMAND sh -c "grep -qw avx2 /proc/cpuinfo || { echo 'no AVX2: skipped'; exit 77; }; exec \"$0\"" $<TARGET_FILE:fast_simd_paths_v3_test>)
   set_tests_properties(fast_simd_paths_v3_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+  # fast built for x86-64-v3 with the default contraction passes the vectors too.
+  add_executable(fast_v3_vectors_test fast_v3_vectors_test.cpp)
+  target_compile_options(fast_v3_vectors_test PRIVATE -march=x86-64-v3)
+  target_compile_definitions(fast_v3_vectors_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(fast_v3_vectors_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/subjects)
+  target_link_libraries(fast_v3_vectors_test PRIVATE quatref::fast quatref::vectors GTest::gtest_main quatref_warnings)
+  add_test(NAME vectors.fast_v3_passes_level1
+    COMMAND sh -c "grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo || { echo 'no AVX2/FMA: skipped'; exit 77; }; exec \"$0\"" $<TARGET_FILE:fast_v3_vectors_test>)
+  set_tests_properties(vectors.fast_v3_passes_level1 PROPERTIES LABELS vectors SKIP_RETURN_CODE 77)
 endif()
 # The accurate product against the exact product of the reference (tests may
 # use reference/, impl/ may not).
