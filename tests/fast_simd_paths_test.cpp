@@ -10,6 +10,7 @@
 
 #include "test_seed.hpp"
 
+#include "splitmix64.hpp"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,14 +35,7 @@ bool same(double a, double b) {
 
 /// Random doubles: every sign, exponents from subnormal to huge, and the
 /// specials, so that a lane or sign mistake cannot hide behind symmetry.
-struct sampler {
-    std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
+struct sampler : quatref::test::splitmix64_core {
     double any() {
         const std::uint64_t r = next();
         switch (r % 16) {

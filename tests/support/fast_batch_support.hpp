@@ -7,6 +7,9 @@
 #include <quatref/fast/batch.hpp>
 #include <quatref/fast/operations.hpp>
 
+#include "isa_fixture.hpp"
+#include "splitmix64.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -35,14 +38,7 @@ static_assert(LDBL_MANT_DIG >= 64, "the references need x87 extended precision")
 constexpr double kRef = 1 + 1.0 / 2048;
 constexpr std::size_t kMaxLength = 3 * 8 + 1;  // 3W + 1 for the widest ISA
 
-struct splitmix64 {
-    std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
+struct splitmix64 : quatref::test::splitmix64_core {
     /// Uniform in [-1, 1) on a 2^-52 grid.
     double signed_unit() { return static_cast<double>(next() >> 11) * 0x1p-52 - 1.0; }
     /// signed_unit() times 2^k, k uniform in [-lo, lo].
@@ -145,19 +141,7 @@ inline ::testing::AssertionResult within(const std::array<double, N>& got, const
     return ::testing::AssertionSuccess();
 }
 
-class isa_fixture : public ::testing::TestWithParam<b::isa> {
-protected:
-    void SetUp() override {
-        if (!b::isa_supported(GetParam())) GTEST_SKIP() << "this CPU cannot run " << b::isa_name(GetParam());
-        saved_ = b::selected_isa();
-        b::select_isa(GetParam());
-    }
-    void TearDown() override {
-        if (b::isa_supported(GetParam())) b::select_isa(saved_);
-    }
-    bool fused() const { return GetParam() != b::isa::portable; }
-    b::isa saved_ = b::isa::portable;
-};
+using isa_fixture = quatref::test::on_each_isa;
 
 /// Expects `what` to throw invalid_input whose message contains `text`.
 template <class F>

@@ -9,6 +9,9 @@
 #include <quatref/reference/kinematics.hpp>
 #include <quatref/reference/scalar.hpp>
 
+#include "isa_fixture.hpp"
+#include "splitmix64.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,14 +56,7 @@ inline probe_fn probe_of(b::isa i) {
     return &b::portable::sincos_probe;
 }
 
-struct splitmix64 {
-    std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
+struct splitmix64 : splitmix64_core {
     double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }  ///< [0, 1)
     double signed_unit() { return 2 * unit() - 1; }                          ///< [-1, 1)
     double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
@@ -172,17 +168,6 @@ inline ::testing::AssertionResult close_to_scalar(const f::quat& got, const f::q
                                          << ", scalar " << str(want) << ", difference " << d << " > " << tol;
 }
 
-class OnEachIsa : public ::testing::TestWithParam<b::isa> {
-protected:
-    void SetUp() override {
-        if (!b::isa_supported(GetParam())) GTEST_SKIP() << "this CPU cannot run " << b::isa_name(GetParam());
-        saved_ = b::selected_isa();
-        b::select_isa(GetParam());
-    }
-    void TearDown() override {
-        if (b::isa_supported(GetParam())) b::select_isa(saved_);
-    }
-    b::isa saved_ = b::isa::portable;
-};
+using OnEachIsa = on_each_isa;
 
 }  // namespace quatref::test
