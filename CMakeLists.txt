@@ -20,6 +20,7 @@ target_compile_options(quatref_warnings INTERFACE -Wall -Wextra $<$<BOOL:${QUATR
 add_subdirectory(reference)
 add_subdirectory(impl)
 add_subdirectory(tools)
+add_subdirectory(properties)
 
 include(CTest)
 if(BUILD_TESTING)

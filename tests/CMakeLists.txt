@@ -130,3 +130,8 @@ find_package(Eigen3 3.4 QUIET NO_MODULE)
 if(Eigen3_FOUND)
   quatref_add_test(fast_eigen_test LABEL unit SOURCES fast_eigen_test.cpp LIBS quatref::fast Eigen3::Eigen)
 endif()
+
+# The laws of properties/ on the reference (both backends, two conventions),
+# the reference at double and quatref::fast.
+quatref_add_test(properties_test LABEL property
+  SOURCES properties_test.cpp LIBS quatref::properties quatref::subjects)

@@ -32,10 +32,10 @@ if(GLM_INCLUDE_DIR)
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_GLM)
 endif()
 
-add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp)
+add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp cmd_props.cpp subject_options.cpp)
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)
 target_compile_definitions(quatref_cli PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref_warnings)
+target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref::properties quatref_warnings)
 
 # Benchmarks (not tests): generation throughput per backend, check speed.
 find_package(benchmark QUIET)

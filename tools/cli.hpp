@@ -4,8 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
+
+namespace quatref::vec {
+class subject;
+}
 
 namespace quatref::cli {
 
@@ -18,9 +23,24 @@ const char* option_value(int argc, char** argv, int& i);
 std::uint64_t parse_u64(const std::string& option, const std::string& text);
 long parse_long(const std::string& option, const std::string& text);
 
+/// The subject options that check and props share: --impl NAME, --exec 'CMD',
+/// --convention SPEC, --timeout S.
+struct subject_options {
+    std::string impl, exec, convention;
+    double timeout = 10;
+    /// Consumes argv[i] (and its value) when it is one of the four; false otherwise.
+    bool parse(int argc, char** argv, int& i);
+    /// Exactly one of --impl and --exec, or usage_error (naming the built-in subjects).
+    void require_one(const char* command) const;
+    /// The subject; usage_error for an unknown name or convention, std::runtime_error
+    /// when a protocol subject cannot be started.
+    std::unique_ptr<vec::subject> make() const;
+};
+
 int cmd_selftest(int argc, char** argv);
 int cmd_gen(int argc, char** argv);
 int cmd_check(int argc, char** argv);
 int cmd_gate(int argc, char** argv);
+int cmd_props(int argc, char** argv);
 
 }  // namespace quatref::cli

@@ -13,45 +13,26 @@
 namespace quatref::cli {
 
 int cmd_check(int argc, char** argv) {
-    std::string impl, exec, convention, json_out, junit_out;
-    double timeout = 10;
+    subject_options so;
+    std::string json_out, junit_out;
     std::filesystem::path vectors = std::filesystem::path(QUATREF_SOURCE_DIR) / "vectors";
     bool all_flags = false, quiet = false;
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--impl") impl = option_value(argc, argv, i);
-        else if (a == "--exec") exec = option_value(argc, argv, i);
-        else if (a == "--convention") convention = option_value(argc, argv, i);
-        else if (a == "--timeout") {
-            timeout = static_cast<double>(parse_long(a, option_value(argc, argv, i)));
-            if (timeout <= 0) throw usage_error("--timeout must be positive (seconds)");
-        }
-        else if (a == "--vectors") vectors = option_value(argc, argv, i);
+        if (so.parse(argc, argv, i)) continue;
+        if (a == "--vectors") vectors = option_value(argc, argv, i);
         else if (a == "--json") json_out = option_value(argc, argv, i);
         else if (a == "--junit") junit_out = option_value(argc, argv, i);
         else if (a == "--all-flags") all_flags = true;
         else if (a == "--quiet") quiet = true;
         else throw usage_error("unknown option " + a);
     }
-    if (impl.empty() == exec.empty()) {
-        std::string names;
-        for (const auto& n : vec::builtin_subject_names()) names += (names.empty() ? "" : ", ") + n;
-        throw usage_error("check needs exactly one of --impl NAME (built-in: " + names + ") or --exec 'COMMAND'");
-    }
-    if (!convention.empty() && exec.empty()) throw usage_error("--convention is for --exec subjects");
+    so.require_one("check");
     std::unique_ptr<vec::subject> s;
     try {
-        if (!impl.empty()) {
-            s = vec::make_builtin_subject(impl);
-        } else {
-            vec::exec_options eo;
-            eo.command = exec;
-            eo.convention = vec::parse_convention(convention);
-            eo.timeout_seconds = timeout;
-            s = vec::make_exec_subject(eo);
-        }
-    } catch (const std::invalid_argument& e) {
-        throw usage_error(e.what());
+        s = so.make();
+    } catch (const usage_error&) {
+        throw;
     } catch (const std::runtime_error& e) {
         std::fprintf(stderr, "quatref check: %s\n", e.what());
         return 2;

@@ -38,7 +38,17 @@ constexpr const char* usage =
     "      budget; 1: a conformance failure; 2: a usage or vector-file error.\n"
     "      Built-in subjects: {subjects}.\n"
     "      --exec runs any program that speaks tools/PROTOCOL.md; SPEC e.g.\n"
-    "      hamilton,active,scalar_last\n";
+    "      hamilton,active,scalar_last\n"
+    "\n"
+    "  props (--impl NAME | --exec 'COMMAND' [--timeout S]) [--convention SPEC]\n"
+    "        [--level 1|2] [--seed N] [--cases N] [--law NAME]... | props --list\n"
+    "      run the laws of properties/ (associativity, double cover, Shepperd,\n"
+    "      kinematics...) on a subject, or on the reference (--impl reference-mpfr,\n"
+    "      reference-cpp_bin_float, in --convention SPEC), each law's tolerance\n"
+    "      derived from the operations' budgets (properties/README.md). Level 1:\n"
+    "      100 cases per law, seed 1; level 2: 10000, a fresh seed. A failure\n"
+    "      prints the minimal counterexample in hex and the seed to replay it.\n"
+    "      Exit 0: every law held; 1: a law failed; 2: a usage error.\n";
 
 /// The usage text with the built-in subjects of this build (eigen and glm
 /// only where those libraries were found).
@@ -97,6 +107,7 @@ int main(int argc, char** argv) {
         if (cmd == "gen") return quatref::cli::cmd_gen(argc - 2, argv + 2);
         if (cmd == "check") return quatref::cli::cmd_check(argc - 2, argv + 2);
         if (cmd == "gate") return quatref::cli::cmd_gate(argc - 2, argv + 2);
+        if (cmd == "props") return quatref::cli::cmd_props(argc - 2, argv + 2);
         std::fprintf(stderr, "quatref: unknown command '%s'\n%s", cmd.c_str(), usage_text().c_str());
         return 2;
     } catch (const quatref::cli::usage_error& e) {

@@ -1,0 +1,68 @@
+// quatref properties — generators for numerics (RapidCheck's own floating-point
+// generators have no tiny, huge or subnormal values and integer-only ranges).
+//
+// Every double is made from RapidCheck integers by our own mapping, so it
+// shrinks with them: fractions towards 0, exponents towards 0, choices towards
+// the first (simplest) alternative. A failing unit quaternion shrinks towards
+// the identity, an angle towards 0 (or pi - 0), a magnitude towards 1, a
+// perturbation towards the smallest one tried.
+#pragma once
+
+#include "inputs.hpp"
+
+#include <rapidcheck.h>
+
+namespace quatref::prop::gen {
+
+/// [0, 1) in steps of 2^-53 (k 2^-53, k uniform; shrinks to 0).
+rc::Gen<double> fraction();
+/// 2^e, e uniform in [lo, hi] (shrinks towards e = 0, or the end nearer to it).
+rc::Gen<double> power_of_two(int lo, int hi);
+
+/// Uniform on S^3 (Shoemake's subgroup algorithm), either sign; shrinks to the identity.
+rc::Gen<quat_in> uniform_unit_quaternion();
+/// A unit quaternion whose rotation angle is targeted: one of uniform, exactly
+/// 0, 2^-k (1 + f) for k in [1, 60], pi - 2^-k (1 + f) and exactly pi
+/// (w = 0), about a uniform axis, either sign. Components are computed so that
+/// no cancellation happens near pi (w = sin(d/2) for the angle pi - d).
+rc::Gen<quat_in> rotation();
+/// A non-unit quaternion: a rotation() direction scaled by 2^e, e in
+/// [lo, hi], and with probability 1/3 each component further scaled by its
+/// own 2^-s (s in [0, spread]: components 2^spread apart, down to subnormal)
+/// or set to zero. Never the zero quaternion.
+rc::Gen<quat_in> quaternion(int lo, int hi, int spread);
+/// A vector: uniform direction on S^2 times (1 + f) 2^e, e in [lo, hi]; with
+/// probability 1/8 one or two components are exactly zero.
+rc::Gen<vec_in> vector(int lo, int hi);
+
+/// A rotation matrix R(q) at a boundary of Shepperd's pivot choice: two of
+/// |w|, |x|, |y|, |z| tied as the largest, or k ulps apart (|k| <= 3), the
+/// others smaller; R(q/|q|) computed at 200 bits and rounded once. `branch`
+/// is the index (0 = w) of the tied pair's first member.
+struct matrix_case {
+    mat_in m;
+    quat_in q;   ///< the quaternion m was rounded from (m = fl(R(q/|q|)))
+    int branch = 0;
+};
+void showValue(const matrix_case& c, std::ostream& os);
+rc::Gen<matrix_case> shepperd_boundary_matrix();
+/// A rotation (uniform, or at a Shepperd boundary) plus eps E with E's entries
+/// in [-1, 1) and eps = 2^-k, k in [6, 52]; `perturbation` >= ||eps E||_F
+/// (computed at 200 bits, rounded up). The largest pivot of the quaternion
+/// (0 = w) is `branch`.
+struct perturbed_matrix_case {
+    mat_in m;
+    quat_in q;
+    double perturbation = 0;
+    int branch = 0;
+};
+void showValue(const perturbed_matrix_case& c, std::ostream& os);
+rc::Gen<perturbed_matrix_case> perturbed_matrix();
+
+/// An angular rate: exactly zero (1 in 8), or a uniform direction times
+/// (1 + f) 2^e, e in [lo, hi] (rad/s).
+rc::Gen<vec_in> angular_rate(int lo, int hi);
+/// A time step: exactly zero (1 in 8), or (1 + f) 2^-k, k in [0, kmax] (s).
+rc::Gen<double> time_step(int kmax);
+
+}  // namespace quatref::prop::gen

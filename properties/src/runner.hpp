@@ -1,0 +1,82 @@
+// The one template that runs the laws on an Ops (included by the translation
+// units that instantiate it: run_subject.cpp, run_reference_*.cpp).
+#pragma once
+
+#include <quatref/properties/laws_algebra.hpp>
+#include <quatref/properties/laws_cover.hpp>
+#include <quatref/properties/laws_kinematics.hpp>
+#include <quatref/properties/laws_rotation.hpp>
+#include <quatref/properties/suite.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+namespace quatref::prop::detail {
+
+inline std::uint64_t fnv1a64(const std::string& s) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+    return h;
+}
+
+template <class Ops>
+std::vector<law<Ops>> all_laws() {
+    std::vector<law<Ops>> v;
+    laws::algebra<Ops>::add_to(v);
+    laws::rotation<Ops>::add_to(v);
+    laws::cover<Ops>::add_to(v);
+    laws::kinematics<Ops>::add_to(v);
+    return v;
+}
+
+template <class Ops>
+std::vector<law_result> run_laws(const Ops& ops, const run_options& o) {
+    std::vector<law_result> out;
+    for (const auto& l : all_laws<Ops>()) {
+        if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), l.name) == o.only.end()) continue;
+        law_result r;
+        r.name = l.name, r.group = l.group;
+        r.seed = o.seed ^ fnv1a64(l.name);
+        std::string missing;
+        for (const auto& op : l.needs)
+            if (!ops.has(op)) missing += (missing.empty() ? "" : ", ") + op;
+        if (!missing.empty()) {
+            r.st = law_result::status::skipped, r.message = "not available: " + missing;
+            out.push_back(std::move(r));
+            continue;
+        }
+        rc::detail::TestParams params = rc::detail::configuration().testParams;
+        const int cases = o.cases > 0 ? o.cases : o.level >= 2 ? 10000 : 100;
+        params.maxSuccess = std::max(1, cases / l.cost);
+        params.seed = r.seed;
+        rc::detail::TestMetadata md;
+        md.id = ops.name() + "/" + l.name;
+        md.description = l.name;
+        const auto body = l.body;
+        const auto result = rc::detail::checkTestable(
+            [&ops, body] {
+                try {
+                    body(ops);
+                } catch (const refused& e) {
+                    RC_FAIL(e.what());
+                }
+            },
+            md, params);
+        if (result.template is<rc::detail::SuccessResult>()) {
+            r.cases = result.template get<rc::detail::SuccessResult>().numSuccess;
+        } else {
+            r.st = law_result::status::failed;
+            std::ostringstream os;
+            rc::detail::printResultMessage(result, os);
+            os << "\n  replay: QUATREF_LEVEL=" << o.level << " QUATREF_PROPERTY_SEED=" << o.seed << " (law " << l.name
+               << ", RapidCheck seed " << r.seed << ")";
+            r.message = os.str();
+            if (result.template is<rc::detail::FailureResult>())
+                r.cases = result.template get<rc::detail::FailureResult>().numSuccess;
+        }
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+}  // namespace quatref::prop::detail

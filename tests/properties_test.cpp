@@ -1,0 +1,82 @@
+// The laws of properties/ on the implementations that must satisfy all of
+// them: the reference at 60 digits on both backends (Hamilton/active and
+// Shuster/passive), the reference instantiated at double, and quatref::fast
+// (plain, accurate product, batch). One test per (implementation, law); a
+// failure prints RapidCheck's minimal counterexample and the replay line.
+// Level and seed: QUATREF_LEVEL, QUATREF_PROPERTY_SEED (properties/README.md).
+#include <quatref/properties/suite.hpp>
+
+#include <builtin_adapters.hpp>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <memory>
+
+namespace {
+
+namespace prop = quatref::prop;
+namespace vec = quatref::vec;
+
+struct target {
+    std::string subject;  ///< a built-in subject, or "reference-mpfr" / "reference-cpp_bin_float"
+    vec::convention_spec conv;
+    std::string label() const {
+        std::string s = subject + "_" + conv.product + "_" + conv.sense;
+        for (char& c : s)
+            if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+        return s;
+    }
+};
+
+/// Runs every law of a target once (all tests of the target share the run)
+/// and returns the result of one law.
+const prop::law_result& result_of(const target& t, const std::string& law) {
+    static std::map<std::string, std::vector<prop::law_result>> runs;
+    auto it = runs.find(t.label());
+    if (it == runs.end()) {
+        const auto o = prop::options_from_environment();
+        std::vector<prop::law_result> r;
+        if (t.subject.rfind("reference-", 0) == 0 && t.subject != "reference-double") {
+            r = prop::run_on_reference(t.subject.substr(10), t.conv, o);
+        } else {
+            auto s = vec::make_builtin_subject(t.subject);
+            r = prop::run_on_subject(*s, o);
+        }
+        it = runs.emplace(t.label(), std::move(r)).first;
+    }
+    for (const auto& r : it->second)
+        if (r.name == law) return r;
+    throw std::logic_error("no law " + law);
+}
+
+struct case_ {
+    target t;
+    std::string law;
+};
+
+std::vector<case_> cases() {
+    const vec::convention_spec hamilton{}, jpl{"shuster", "scalar_last", "passive"};
+    const std::vector<target> targets = {
+        {"reference-mpfr", hamilton}, {"reference-mpfr", jpl}, {"reference-cpp_bin_float", hamilton},
+        {"reference-double", hamilton}, {"fast", hamilton}, {"fast-accurate", hamilton},
+    };
+    std::vector<case_> r;
+    for (const auto& t : targets)
+        for (const auto& l : prop::catalogue()) r.push_back({t, l.name});
+    return r;
+}
+
+class Laws : public testing::TestWithParam<case_> {};
+
+TEST_P(Laws, Hold) {
+    const auto& r = result_of(GetParam().t, GetParam().law);
+    ASSERT_NE(r.st, prop::law_result::status::skipped) << r.message;
+    EXPECT_EQ(r.st, prop::law_result::status::passed) << r.message;
+    EXPECT_GT(r.cases, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Properties, Laws, testing::ValuesIn(cases()),
+                         [](const testing::TestParamInfo<case_>& i) { return i.param.t.label() + "__" + i.param.law; });
+
+}  // namespace

@@ -1,0 +1,41 @@
+#include "cli.hpp"
+
+#include <exec_subject.hpp>
+#include <subject.hpp>
+
+namespace quatref::cli {
+
+bool subject_options::parse(int argc, char** argv, int& i) {
+    const std::string a = argv[i];
+    if (a == "--impl") impl = option_value(argc, argv, i);
+    else if (a == "--exec") exec = option_value(argc, argv, i);
+    else if (a == "--convention") convention = option_value(argc, argv, i);
+    else if (a == "--timeout") {
+        timeout = static_cast<double>(parse_long(a, option_value(argc, argv, i)));
+        if (timeout <= 0) throw usage_error("--timeout must be positive (seconds)");
+    } else return false;
+    return true;
+}
+
+void subject_options::require_one(const char* command) const {
+    if (impl.empty() != exec.empty()) return;
+    std::string names;
+    for (const auto& n : vec::builtin_subject_names()) names += (names.empty() ? "" : ", ") + n;
+    throw usage_error(std::string(command) + " needs exactly one of --impl NAME (built-in: " + names + ") or --exec 'COMMAND'");
+}
+
+std::unique_ptr<vec::subject> subject_options::make() const {
+    if (!convention.empty() && exec.empty()) throw usage_error("--convention is for --exec subjects");
+    try {
+        if (!impl.empty()) return vec::make_builtin_subject(impl);
+        vec::exec_options eo;
+        eo.command = exec;
+        eo.convention = vec::parse_convention(convention);
+        eo.timeout_seconds = timeout;
+        return vec::make_exec_subject(eo);
+    } catch (const std::invalid_argument& e) {
+        throw usage_error(e.what());
+    }
+}
+
+}  // namespace quatref::cli
