@@ -17,6 +17,7 @@ option(QUATREF_WERROR "Treat warnings as errors" ON)
 add_library(quatref_warnings INTERFACE)
 target_compile_options(quatref_warnings INTERFACE -Wall -Wextra $<$<BOOL:${QUATREF_WERROR}>:-Werror>)
 
+include(GNUInstallDirs)
 add_subdirectory(reference)
 add_subdirectory(impl)
 add_subdirectory(tools)

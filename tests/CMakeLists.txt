@@ -135,3 +135,8 @@ endif()
 # the reference at double and quatref::fast.
 quatref_add_test(properties_test LABEL property
   SOURCES properties_test.cpp LIBS quatref::properties quatref::subjects)
+
+# The user kit (properties/kit, quatref_add_conformance_test) on quatref::fast:
+# the macro and the CMake function tested on every run, label `conformance`.
+quatref_add_conformance_test(NAME kit_fast_test SOURCES kit_fast_test.cpp LIBS quatref::fast quatref_warnings)
+target_include_directories(kit_fast_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/subjects)

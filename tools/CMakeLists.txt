@@ -8,9 +8,17 @@ add_library(quatref_vectors STATIC
   vectors/catalogue.cpp vectors/numbers.cpp vectors/budgets.cpp
   vectors/cases.cpp vectors/evaluate.cpp vectors/generate.cpp vectors/check.cpp vectors/exec_subject.cpp vectors/expectations.cpp)
 add_library(quatref::vectors ALIAS quatref_vectors)
-target_include_directories(quatref_vectors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/vectors)
+# Its headers are included by their flat names (<subject.hpp>); installed, they
+# keep them in include/quatref/vectors/, which the exported target adds.
+target_include_directories(quatref_vectors PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/vectors> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quatref/vectors>)
 target_compile_options(quatref_vectors PRIVATE -ffp-contract=off)
-target_link_libraries(quatref_vectors PUBLIC quatref::reference nlohmann_json::nlohmann_json PRIVATE quatref_warnings)
+target_link_libraries(quatref_vectors PUBLIC quatref::reference nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:quatref_warnings>)
+set_target_properties(quatref_vectors PROPERTIES EXPORT_NAME vectors)
+install(TARGETS quatref_vectors EXPORT quatrefTargets)
+# What a user's adapter and the kit need (subject.hpp includes catalogue.hpp).
+install(FILES vectors/subject.hpp vectors/catalogue.hpp vectors/check.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quatref/vectors)
 
 add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp
   subjects/fast.cpp subjects/fast_accurate.cpp subjects/fast_batch.cpp)
@@ -36,6 +44,9 @@ add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_che
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)
 target_compile_definitions(quatref_cli PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref::properties quatref_warnings)
+# Installed, `quatref check` needs `--vectors <prefix>/share/quatref/vectors`
+# (its default is this source tree's vectors/).
+install(TARGETS quatref_cli)
 
 # Benchmarks (not tests): generation throughput per backend, check speed.
 find_package(benchmark QUIET)
