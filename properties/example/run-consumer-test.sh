@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The kit as a user meets it: builds quatref from this source tree, installs it
+# into PREFIX_DIR, then configures, builds and tests properties/example (toyquat)
+# against that installation only, in a fresh build dir. Non-zero on any failure.
+# Usage: properties/example/run-consumer-test.sh PREFIX_DIR
+#   QUATREF_BUILD_DIR  quatref's build dir to reuse (default: .build, as tools/build)
+#   QUATREF_JOBS       parallel build and test jobs (default 2)
+set -euo pipefail
+[ $# -eq 1 ] || { echo "usage: $0 PREFIX_DIR" >&2; exit 2; }
+start=$SECONDS
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+mkdir -p "$1"
+prefix="$(cd "$1" && pwd)"
+export QUATREF_BUILD_DIR="${QUATREF_BUILD_DIR:-$root/.build}"
+jobs="${QUATREF_JOBS:-2}"
+
+"$root/tools/build"
+cmake --install "$QUATREF_BUILD_DIR" --prefix "$prefix" >/dev/null
+installed=$SECONDS
+
+# A fresh build dir each time: nothing cached from an earlier quatref.
+example_build="$(mktemp -d "${TMPDIR:-/tmp}/quatref-example.XXXXXX")"
+trap 'rm -rf "$example_build"' EXIT
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# -Werror: the installed headers must compile warning-free in a user's build too.
+cmake -S "$here" -B "$example_build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_FLAGS=-Werror \
+  "${launcher[@]}" >/dev/null
+set +e  # progress lines dropped; the build's own status decides, not grep's
+cmake --build "$example_build" --parallel "$jobs" | grep -vE '^\[[0-9]+/[0-9]+\] '
+status=${PIPESTATUS[0]}
+set -e
+[ "$status" -eq 0 ] || { echo "run-consumer-test: the example does not build" >&2; exit 1; }
+built=$SECONDS
+ctest --test-dir "$example_build" --output-on-failure --parallel "$jobs"
+echo "run-consumer-test: passed in $((SECONDS - start)) s: quatref built and installed in $prefix" \
+  "$((installed - start)) s, the example configured and built $((built - installed)) s, tested $((SECONDS - built)) s"
