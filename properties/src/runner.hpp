@@ -19,6 +19,16 @@ inline std::uint64_t fnv1a64(const std::string& s) {
     return h;
 }
 
+/// RapidCheck's default listener prints its own configuration and, at exit, a
+/// `RC_PARAMS=reproduce=...` line for every failure; our reports carry the
+/// seed and level that replay a law, so the run listens to nothing.
+class silent_listener final : public rc::detail::TestListener {
+public:
+    void onTestCaseFinished(const rc::detail::CaseDescription&) override {}
+    void onShrinkTried(const rc::detail::CaseDescription&, bool) override {}
+    void onTestFinished(const rc::detail::TestMetadata&, const rc::detail::TestResult&) override {}
+};
+
 template <class Ops>
 std::vector<law<Ops>> all_laws() {
     std::vector<law<Ops>> v;
@@ -45,7 +55,7 @@ std::vector<law_result> run_laws(const Ops& ops, const run_options& o) {
             out.push_back(std::move(r));
             continue;
         }
-        rc::detail::TestParams params = rc::detail::configuration().testParams;
+        rc::detail::TestParams params;  // RapidCheck's defaults (maxSize 100, discard ratio 10), not RC_PARAMS
         const int cases = o.cases > 0 ? o.cases : o.level >= 2 ? 10000 : 100;
         params.maxSuccess = std::max(1, cases / l.cost);
         params.seed = r.seed;
@@ -53,15 +63,15 @@ std::vector<law_result> run_laws(const Ops& ops, const run_options& o) {
         md.id = ops.name() + "/" + l.name;
         md.description = l.name;
         const auto body = l.body;
-        const auto result = rc::detail::checkTestable(
-            [&ops, body] {
-                try {
-                    body(ops);
-                } catch (const refused& e) {
-                    RC_FAIL(e.what());
-                }
-            },
-            md, params);
+        silent_listener quiet;
+        const auto result = rc::detail::checkProperty(rc::detail::toProperty([&ops, body] {
+                                                          try {
+                                                              body(ops);
+                                                          } catch (const refused& e) {
+                                                              RC_FAIL(e.what());
+                                                          }
+                                                      }),
+                                                      md, params, quiet, {});
         if (result.template is<rc::detail::SuccessResult>()) {
             r.cases = result.template get<rc::detail::SuccessResult>().numSuccess;
         } else {

@@ -30,7 +30,7 @@ struct algebra : law_base<Ops> {
     /// and |e2_i| <= B u |ab + e1||c|: per component (3B + 2B^2 u) u |a||b||c|;
     /// twice that for the difference of the two sides.
     static void product_associative(const Ops& ops) {
-        const auto a = *gen::quaternion(-250, 250, 40), b = *gen::quaternion(-250, 250, 40), c = *gen::quaternion(-250, 250, 40);
+        const auto a = *gen::quaternion(-250, 250, 40).as("a"), b = *gen::quaternion(-250, 250, 40).as("b"), c = *gen::quaternion(-250, 250, 40).as("c");
         const auto A = lift<R>(a), Bq = lift<R>(b), C = lift<R>(c);
         const auto left = ops.product(ops.product(A, Bq), C), right = ops.product(A, ops.product(Bq, C));
         const W u = ops.u(), s = nrm(a) * nrm(b) * nrm(c), bp = B("product");
@@ -44,9 +44,9 @@ struct algebra : law_base<Ops> {
     /// two products' B u |a||b|, B u |a||c|, and the sum's rounding u |a|(|b| + |c|)(1 + B u).
     /// Together (2 B + 2 + 2 B u) u |a| (|b| + |c|).
     static void product_distributive(const Ops& ops) {
-        const auto a = *gen::quaternion(-250, 250, 40), b = *gen::quaternion(-250, 250, 40);
+        const auto a = *gen::quaternion(-250, 250, 40).as("a"), b = *gen::quaternion(-250, 250, 40).as("b");
         // c of b's magnitude or not, so that b + c may cancel or not.
-        const auto c = *gen::quaternion(-250, 250, 40);
+        const auto c = *gen::quaternion(-250, 250, 40).as("c");
         const auto A = lift<R>(a), Bq = lift<R>(b), C = lift<R>(c);
         const W u = ops.u(), s = nrm(a) * (nrm(b) + nrm(c)), bp = B("product");
         const W tol = (W(2) * bp + W(2) + W(2) * bp * u) * u * s + ops.underflow() * s;
@@ -62,9 +62,9 @@ struct algebra : law_base<Ops> {
     /// (every component is one product of two powers of two, plus zeros), and
     /// follow the convention's table: Hamilton i j = k, Shuster i j = -k (eqs. 1, 6).
     static void product_basis_rules(const Ops& ops) {
-        const int i = *rc::gen::inRange(0, 4), j = *rc::gen::inRange(0, 4);
-        const int ea = *rc::gen::inRange(-500, 501), eb = *rc::gen::inRange(-500, 501);
-        const bool na = *rc::gen::arbitrary<bool>(), nb = *rc::gen::arbitrary<bool>();
+        const int i = *rc::gen::inRange(0, 4).as("i"), j = *rc::gen::inRange(0, 4).as("j");
+        const int ea = *rc::gen::inRange(-500, 501).as("ea"), eb = *rc::gen::inRange(-500, 501).as("eb");
+        const bool na = *rc::gen::arbitrary<bool>().as("na"), nb = *rc::gen::arbitrary<bool>().as("nb");
         double ca[4] = {0, 0, 0, 0}, cb[4] = {0, 0, 0, 0};
         ca[i] = std::ldexp(na ? -1.0 : 1.0, ea), cb[j] = std::ldexp(nb ? -1.0 : 1.0, eb);
         const quat_in a{ca[0], ca[1], ca[2], ca[3]}, b{cb[0], cb[1], cb[2], cb[3]};
@@ -79,11 +79,11 @@ struct algebra : law_base<Ops> {
     /// exactly when the vector parts are parallel. Each product is within
     /// B u |a||b| per component; the difference is formed exactly in the wide type.
     static void commutator(const Ops& ops) {
-        const auto a = *gen::quaternion(-250, 250, 40);
-        const int kind = *rc::gen::inRange(0, 3);
-        quat_in b = *gen::quaternion(-250, 250, 40);
+        const auto a = *gen::quaternion(-250, 250, 40).as("a");
+        const int kind = *rc::gen::inRange(0, 3).as("kind");
+        quat_in b = *gen::quaternion(-250, 250, 40).as("b");
         if (kind == 1) {  // a commuting partner: [s, 2^k vec a] (exactly parallel)
-            const int k = *rc::gen::inRange(-100, 101);
+            const int k = *rc::gen::inRange(-100, 101).as("k");
             b = {b.w, std::ldexp(a.x, k), std::ldexp(a.y, k), std::ldexp(a.z, k)};
         }
         const auto A = lift<R>(a), Bq = lift<R>(b);
@@ -99,7 +99,7 @@ struct algebra : law_base<Ops> {
 
     /// (a b)* = b* a* (eq. 8; conjugation is exact): 2 B_p u |a||b|.
     static void conjugate_of_product(const Ops& ops) {
-        const auto a = *gen::quaternion(-250, 250, 40), b = *gen::quaternion(-250, 250, 40);
+        const auto a = *gen::quaternion(-250, 250, 40).as("a"), b = *gen::quaternion(-250, 250, 40).as("b");
         const auto A = lift<R>(a), Bq = lift<R>(b);
         const auto l = ops.conjugate(ops.product(A, Bq)), r = ops.product(ops.conjugate(Bq), ops.conjugate(A));
         const W u = ops.u(), s = nrm(a) * nrm(b);
@@ -111,7 +111,7 @@ struct algebra : law_base<Ops> {
     /// ulp is at most 2u relative: |q^-1~ - q^-1| <= 2 B_i u / |q|; then the
     /// product: (2 B_i + B_p (1 + 2 B_i u)) u per component.
     static void inverse_identity(const Ops& ops) {
-        const auto q = *gen::quaternion(-400, 400, 40);
+        const auto q = *gen::quaternion(-400, 400, 40).as("q");
         const auto Q = lift<R>(q);
         const auto inv = ops.inverse(Q);
         const auto l = widen<W>(ops.product(Q, inv)), r = widen<W>(ops.product(inv, Q));
@@ -125,7 +125,7 @@ struct algebra : law_base<Ops> {
     /// inverse 2 B_i u relative per component, squared_norm 2 B_s u relative,
     /// so (2 B_i + 2 B_s + 1) u |q_i| / |q|^2 (the 1 covers the products of the two).
     static void inverse_is_conjugate_over_squared_norm(const Ops& ops) {
-        const auto q = *gen::quaternion(-400, 400, 40);
+        const auto q = *gen::quaternion(-400, 400, 40).as("q");
         const auto Q = lift<R>(q);
         const quat<W> inv = widen<W>(ops.inverse(Q));
         const W n2 = widen<W>(ops.squared_norm(Q)), u = ops.u();
@@ -142,7 +142,7 @@ struct algebra : law_base<Ops> {
     /// |a b| = |a| |b| (eq. 10): |fl(ab)| = |a||b| (1 +- 2 B_p u), its norm within
     /// B_n ulp (2 B_n u relative), each of |a|, |b| too: (2 B_p + 6 B_n + 1) u |a||b|.
     static void norm_multiplicative(const Ops& ops) {
-        const auto a = *gen::quaternion(-150, 150, 40), b = *gen::quaternion(-150, 150, 40);
+        const auto a = *gen::quaternion(-150, 150, 40).as("a"), b = *gen::quaternion(-150, 150, 40).as("b");
         const auto A = lift<R>(a), Bq = lift<R>(b);
         const W l = widen<W>(ops.norm(ops.product(A, Bq))), r = widen<W>(ops.norm(A)) * widen<W>(ops.norm(Bq));
         const W u = ops.u(), s = nrm(a) * nrm(b);

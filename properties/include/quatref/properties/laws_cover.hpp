@@ -33,7 +33,7 @@ struct cover : law_base<Ops> {
 
     /// to_matrix(-q) = to_matrix(q): 2 B_m u per entry (any non-zero q).
     static void double_cover_matrix(const Ops& ops) {
-        const auto q = *rc::gen::oneOf(gen::rotation(), gen::quaternion(-400, 400, 40));
+        const auto q = *rc::gen::oneOf(gen::rotation(), gen::quaternion(-400, 400, 40)).as("q");
         const mat3<W> a = widen<W>(ops.to_matrix(lift<R>(q))), b = widen<W>(ops.to_matrix(neg(q)));
         const W u = ops.u();
         require_within("to_matrix(-q) against to_matrix(q)", max_diff(a, b), W(2) * B("to_matrix") * u + ops.underflow(), u, "2 B_m u",
@@ -42,8 +42,8 @@ struct cover : law_base<Ops> {
 
     /// rotate(-q, v) = rotate(q, v): 2 B_r u |v|.
     static void double_cover_rotate(const Ops& ops) {
-        const auto q = *rc::gen::oneOf(gen::rotation(), gen::quaternion(-400, 400, 40));
-        const auto v = *gen::vector(-400, 400);
+        const auto q = *rc::gen::oneOf(gen::rotation(), gen::quaternion(-400, 400, 40)).as("q");
+        const auto v = *gen::vector(-400, 400).as("v");
         const vec3<W> a = widen<W>(ops.rotate(lift<R>(q), lift<R>(v))), b = widen<W>(ops.rotate(neg(q), lift<R>(v)));
         const W u = ops.u(), s = ref::length(lift<W>(v));
         require_within("rotate(-q, v) against rotate(q, v)", max_diff(a, b), W(2) * B("rotate") * u * s + ops.underflow() * s, u,
@@ -53,7 +53,7 @@ struct cover : law_base<Ops> {
     /// error_quaternion(-q, qd) and error_quaternion(q, -qd) are -error_quaternion(q, qd):
     /// the same rotation, 2 B_e u |q|/|qd| per component up to sign.
     static void double_cover_error_quaternion(const Ops& ops) {
-        const auto q = *gen::quaternion(-200, 200, 40), qd = *gen::quaternion(-200, 200, 40);
+        const auto q = *gen::quaternion(-200, 200, 40).as("q"), qd = *gen::quaternion(-200, 200, 40).as("qd");
         const quat<W> e = widen<W>(ops.error_quaternion(lift<R>(q), lift<R>(qd)));
         const quat<W> e1 = widen<W>(ops.error_quaternion(neg(q), lift<R>(qd)));
         const quat<W> e2 = widen<W>(ops.error_quaternion(lift<R>(q), neg(qd)));
@@ -78,7 +78,7 @@ struct cover : law_base<Ops> {
                                                for (int j = 0; j < 3; ++j) r.m.m[i][j] = static_cast<double>(m.m[i][j]);
                                            r.q = q;
                                            return r;
-                                       }));
+                                       })).as("matrix");
         const mat3<W> m = lift<W>(c.m);
         const auto q = ops.from_matrix(lift<R>(c.m));
         const mat3<W> back = widen<W>(ops.to_matrix(q));
@@ -92,7 +92,7 @@ struct cover : law_base<Ops> {
     /// (pi / (2 sqrt 2)) 3 B_m u (1 + 2^-40) in angle, from_matrix within B_f u + d:
     /// (B_f + 3.34 B_m + 1) u + d.
     static void quaternion_round_trip(const Ops& ops) {
-        const auto q = *rc::gen::oneOf(gen::rotation(), gen::quaternion(-400, 400, 40));
+        const auto q = *rc::gen::oneOf(gen::rotation(), gen::quaternion(-400, 400, 40)).as("q");
         const auto m = ops.to_matrix(lift<R>(q));
         const quat<W> back = widen<W>(ops.from_matrix(m));
         const W u = ops.u(), d = orthogonality_defect(widen<W>(m));
@@ -109,7 +109,7 @@ struct cover : law_base<Ops> {
     /// of R in angle (this is the input's rounding, not the implementation's u);
     /// with the budget: (B_f + 1) u + 3.34 * 2^-53 + d.
     static void shepperd_boundaries(const Ops& ops) {
-        const auto c = *gen::shepperd_boundary_matrix();
+        const auto c = *gen::shepperd_boundary_matrix().as("c");
         RC_CLASSIFY(c.branch == 0, "tie with w");
         const quat<W> got = widen<W>(ops.from_matrix(lift<R>(c.m)));
         const W u = ops.u(), d = orthogonality_defect(lift<W>(c.m));
@@ -123,7 +123,7 @@ struct cover : law_base<Ops> {
     /// (Li), i.e. (pi / (2 sqrt 2)) 2p / (2 - p) in angle; with the budget,
     /// B_f u + d + (pi / (2 sqrt 2)) 2p / (2 - p).
     static void shepperd_perturbed(const Ops& ops) {
-        const auto c = *gen::perturbed_matrix();
+        const auto c = *gen::perturbed_matrix().as("c");
         RC_CLASSIFY(c.branch == 0, "pivot w");
         const quat<W> got = widen<W>(ops.from_matrix(lift<R>(c.m)));
         const W u = ops.u(), d = orthogonality_defect(lift<W>(c.m)), p(c.perturbation);
@@ -134,7 +134,7 @@ struct cover : law_base<Ops> {
 
     /// error_quaternion(q, q) = error_quaternion(q, -q) = +-1: B_e u per component (scale |q|/|q| = 1).
     static void error_quaternion_identity(const Ops& ops) {
-        const auto q = *gen::quaternion(-400, 400, 40);
+        const auto q = *gen::quaternion(-400, 400, 40).as("q");
         const quat<W> e = widen<W>(ops.error_quaternion(lift<R>(q), lift<R>(q)));
         const quat<W> f = widen<W>(ops.error_quaternion(lift<R>(q), neg(q)));
         const W u = ops.u(), tol = B("error_quaternion") * u + ops.underflow();
@@ -146,7 +146,7 @@ struct cover : law_base<Ops> {
     /// its components within B_e u |e| (2-norm 2 B_e u |e|, normalised twice that),
     /// which turns the rotation by at most pi * 4 B_e u: (4 pi B_e + 1) u.
     static void error_quaternion_angle(const Ops& ops) {
-        const auto q = *gen::rotation(), qd = *gen::rotation();
+        const auto q = *gen::rotation().as("q"), qd = *gen::rotation().as("qd");
         const quat<W> e = widen<W>(ops.error_quaternion(lift<R>(q), lift<R>(qd)));
         const W u = ops.u();
         const W got = rotation_angle_between(quat<W>::identity(), e);

@@ -23,8 +23,8 @@ struct kinematics : law_base<Ops> {
     /// (eq. 25), both written out here from the document's matrices and formed
     /// exactly: within B_d u |q||w|/2 of each.
     static void derivative_matrix_forms(const Ops& ops) {
-        const auto q = *gen::quaternion(-200, 200, 40);
-        const auto w = *gen::vector(-200, 200);
+        const auto q = *gen::quaternion(-200, 200, 40).as("q");
+        const auto w = *gen::vector(-200, 200).as("w");
         const quat<W> got = widen<W>(ops.derivative(lift<R>(q), lift<R>(w)));
         const quat<W> Q = lift<W>(q);
         const vec3<W> Wv = lift<W>(w);
@@ -46,10 +46,10 @@ struct kinematics : law_base<Ops> {
     /// 2b), and the exact step is a norm-preserving right multiplication, so the
     /// errors add without growth: within 2 n b |q| (1 + 2^-30) — linear in n.
     static void propagate_constant_rate(const Ops& ops) {
-        const auto q = *gen::rotation();
-        const auto w = *gen::angular_rate(-20, 3);
-        const double dt = *gen::time_step(20);
-        const int n = *rc::gen::inRange(1, 201);
+        const auto q = *gen::rotation().as("q");
+        const auto w = *gen::angular_rate(-20, 3).as("w");
+        const double dt = *gen::time_step(20).as("dt");
+        const int n = *rc::gen::inRange(1, 201).as("n");
         quat<R> x = lift<R>(q);
         for (int k = 0; k < n; ++k) x = ops.propagate(x, lift<R>(w), R(dt));
         const vec3<W> ww = lift<W>(w);
@@ -73,7 +73,7 @@ struct kinematics : law_base<Ops> {
     /// |w| h 2^-53 in angle). The observed order log2(e(h)/e(h/2)) must be 2 +- 0.2
     /// at h = 1/64, 1/128, 1/256 (truncation then dominates rounding by 10^3 or more).
     static void propagate_coning_convergence(const Ops& ops) {
-        const double fa = *gen::fraction(), fo = *gen::fraction();
+        const double fa = *gen::fraction().as("fa"), fo = *gen::fraction().as("fo");
         const W alpha = W(1) / W(5) + W(fa), big_omega = W(1) + W(7) * W(fo);  // a in [0.2, 1.2), W in [1, 8) rad/s
         using std::cos;
         using std::sin;

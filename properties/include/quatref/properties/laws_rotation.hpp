@@ -27,8 +27,8 @@ struct rotation : law_base<Ops> {
     /// B_r u |v| per component; each matrix entry within B_m u, so (M~ v)_i within
     /// B_m u (|v_1| + |v_2| + |v_3|) <= sqrt(3) B_m u |v| (M~ v formed exactly here).
     static void rotate_matches_matrix(const Ops& ops) {
-        const auto q = *gen::rotation();
-        const auto v = *gen::vector(-500, 500);
+        const auto q = *gen::rotation().as("q");
+        const auto v = *gen::vector(-500, 500).as("v");
         const auto Q = lift<R>(q);
         const vec3<W> got = widen<W>(ops.rotate(Q, lift<R>(v)));
         const vec3<W> want = widen<W>(ops.to_matrix(Q)) * lift<W>(v);
@@ -46,8 +46,8 @@ struct rotation : law_base<Ops> {
     /// carried through, plus the outer B_r u |v|. Total (2 B_r + sqrt(3) B_r + 8 B_p + 1) u |v|
     /// (the 1 covers second-order terms).
     static void rotation_composition(const Ops& ops) {
-        const auto a = *gen::rotation(), b = *gen::rotation();
-        const auto v = *gen::vector(-500, 500);
+        const auto a = *gen::rotation().as("a"), b = *gen::rotation().as("b");
+        const auto v = *gen::vector(-500, 500).as("v");
         const auto A = lift<R>(a), Bq = lift<R>(b), V = lift<R>(v);
         const auto c = ops.convention();
         const bool b_first = (c.product == "hamilton") == (c.sense == "active");
@@ -64,11 +64,11 @@ struct rotation : law_base<Ops> {
     /// plus the rounding of l q to double (inputs are doubles): each component within
     /// 2^-53 relative moves the direction by 2 * 2^-53 and the rotation by 4 * 2^-53.
     static void rotation_ignores_norm(const Ops& ops) {
-        const auto q = *gen::rotation();
-        const auto v = *gen::vector(-400, 400);
-        const double f = *gen::fraction();
-        const int e = *rc::gen::inRange(-400, 401);
-        const bool neg = *rc::gen::arbitrary<bool>();
+        const auto q = *gen::rotation().as("q");
+        const auto v = *gen::vector(-400, 400).as("v");
+        const double f = *gen::fraction().as("f");
+        const int e = *rc::gen::inRange(-400, 401).as("e");
+        const bool neg = *rc::gen::arbitrary<bool>().as("neg");
         const double l = std::ldexp((neg ? -1 : 1) * (1 + f), e);
         const quat_in lq{l * q.w, l * q.x, l * q.y, l * q.z};
         const auto Q = lift<R>(q), LQ = lift<R>(lq), V = lift<R>(v);
@@ -93,9 +93,9 @@ struct rotation : law_base<Ops> {
     /// B_t u, the axis (2-norm sqrt(3) B_t u, twice that once normalised) by
     /// 2 sin(angle/2) * 2 sqrt(3) B_t u. Total (B_f + B_t + 4 sqrt(3) B_t sin(angle/2) + 1) u.
     static void axis_angle_round_trip(const Ops& ops) {
-        const auto n = *gen::vector(-300, 300);
-        const double f = *gen::fraction();
-        const int kind = *rc::gen::inRange(0, 3);
+        const auto n = *gen::vector(-300, 300).as("n");
+        const double f = *gen::fraction().as("f");
+        const int kind = *rc::gen::inRange(0, 3).as("kind");
         // The angle: uniform in [-4 pi, 4 pi), or near 0 or pi (f is then small).
         const double angle = kind == 0 ? 12.566370614359172 * (2 * f - 1) : kind == 1 ? std::ldexp(f, -20) : 3.141592653589793 - std::ldexp(f, -20);
         const auto q = ops.from_axis_angle(lift<R>(n), R(angle));
@@ -122,7 +122,7 @@ struct rotation : law_base<Ops> {
     /// = |q|; exp within (B_e + 3 |vec log q|) u |q| per component. Total
     /// (2 B_l max(1, |log q|) + B_e + 3 |vec log q| + 1) u |q|.
     static void exp_log_round_trip(const Ops& ops) {
-        const auto q = *gen::quaternion(-300, 300, 40);
+        const auto q = *gen::quaternion(-300, 300, 40).as("q");
         const auto Q = lift<R>(q);
         const auto l = ops.log(Q);
         const quat<W> back = widen<W>(ops.exp(l)), lw = widen<W>(l), qw = lift<W>(q);
@@ -137,8 +137,10 @@ struct rotation : law_base<Ops> {
     /// near q has norm at most (|v| / sin|v|) / |q| <= (pi/2) / |q|; log within
     /// B_l u max(1, |x|). Total (B_l max(1, |x|) + pi (B_e + 3 |v|) + 1) u.
     static void log_exp_round_trip(const Ops& ops) {
-        const double s = std::ldexp(*gen::fraction() * 2 - 1, *rc::gen::inRange(-30, 4));
-        const auto d = *gen::vector(-40, 0);  // |d| < 2
+        const double fs = *gen::fraction().as("scalar fraction");
+        const int es = *rc::gen::inRange(-30, 4).as("scalar exponent");
+        const double s = std::ldexp(fs * 2 - 1, es);
+        const auto d = *gen::vector(-40, 0).as("d");  // |d| < 2
         const W dn = ref::length(lift<W>(d));
         const double k = dn > W(1.5) ? 1.5 / static_cast<double>(dn) : 1.0;  // |vec x| <= 1.5 < pi/2
         const quat_in x{s, d.x * k, d.y * k, d.z * k};
@@ -153,7 +155,7 @@ struct rotation : law_base<Ops> {
     /// (B_fr + 3|r|) u in angle, which moves the rotation vector by at most that
     /// times (|r|/2) / sin(|r|/2) <= 1.19; to within B_tr u per component.
     static void rotation_vector_round_trip(const Ops& ops) {
-        const auto r = *gen::vector(-60, 0);
+        const auto r = *gen::vector(-60, 0).as("r");
         const auto back = ops.to_rotation_vector(ops.from_rotation_vector(lift<R>(r)));
         const vec3<W> rw = lift<W>(r), bw = widen<W>(back);
         using std::sin;
@@ -165,7 +167,7 @@ struct rotation : law_base<Ops> {
 
     /// slerp(a, b, 0) = a and slerp(a, b, 1) = b as rotations (rotation metric, B_s + 11|t|).
     static void slerp_endpoints(const Ops& ops) {
-        const auto a = *gen::rotation(), b = *gen::rotation();
+        const auto a = *gen::rotation().as("a"), b = *gen::rotation().as("b");
         const auto A = lift<R>(a), Bq = lift<R>(b);
         const W u = ops.u(), bs = B("slerp");
         const quat<W> s0 = widen<W>(ops.slerp(A, Bq, R(0))), s1 = widen<W>(ops.slerp(A, Bq, R(1)));
@@ -179,17 +181,17 @@ struct rotation : law_base<Ops> {
     /// is not the shorter geodesic, or that ignores t for nearly equal inputs,
     /// misses one of them. b is random or a rotated by 2^-k (k in [20, 50]).
     static void slerp_constant_speed_on_shorter_arc(const Ops& ops) {
-        const auto a = *gen::rotation();
-        const int kind = *rc::gen::inRange(0, 2);
-        quat_in b = *gen::rotation();
+        const auto a = *gen::rotation().as("a");
+        const int kind = *rc::gen::inRange(0, 2).as("kind");
+        quat_in b = *gen::rotation().as("b");
         if (kind == 1) {
-            const auto n = *gen::vector(-2, 0);
-            const int k = *rc::gen::inRange(20, 51);
+            const auto n = *gen::vector(-2, 0).as("n");
+            const int k = *rc::gen::inRange(20, 51).as("k");
             const quat<W> aw = lift<W>(a), step = ref::from_rotation_vector(ldexp(W(1), -k) * unit_vec(lift<W>(n)));
             const quat<W> bw = ref::hamilton(aw, step);
             b = {static_cast<double>(bw.w), static_cast<double>(bw.x), static_cast<double>(bw.y), static_cast<double>(bw.z)};
         }
-        const double t = *gen::fraction();
+        const double t = *gen::fraction().as("t");
         const quat<W> s = widen<W>(ops.slerp(lift<R>(a), lift<R>(b), R(t)));
         const quat<W> aw = unit(lift<W>(a)), bw = unit(lift<W>(b));
         const W u = ops.u(), theta = rotation_angle_between(aw, bw), tol = (B("slerp") + W(11) * W(t)) * u;
@@ -205,8 +207,8 @@ struct rotation : law_base<Ops> {
     /// the sign of a.b decides, and an implementation computes it within a few u,
     /// so for |a.b| <= 2^-40 |a||b| either arc is accepted (the case is classified).
     static void slerp_ignores_sign(const Ops& ops) {
-        const auto a = *gen::rotation(), b = *gen::rotation();
-        const double t = *gen::fraction();
+        const auto a = *gen::rotation().as("a"), b = *gen::rotation().as("b");
+        const double t = *gen::fraction().as("t");
         const bool ambiguous = abs_w(W(ref::dot4(unit(lift<W>(a)), unit(lift<W>(b))))) <= ldexp(W(1), -40);
         RC_CLASSIFY(ambiguous, "orthogonal inputs: either arc");
         if (ambiguous) return;
