@@ -140,3 +140,21 @@ quatref_add_test(properties_test LABEL property
 # the macro and the CMake function tested on every run, label `conformance`.
 quatref_add_conformance_test(NAME kit_fast_test SOURCES kit_fast_test.cpp LIBS quatref::fast quatref_warnings)
 target_include_directories(kit_fast_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/subjects)
+
+# The mutation test of the gate (issue 5): every broken adapter of
+# properties/mutants/ is rejected by the golden vectors or the properties,
+# and the unbroken quatref::fast by neither.
+quatref_add_test(mutation_test LABEL property
+  SOURCES mutation_test.cpp ../properties/mutants/mutants.cpp LIBS quatref::properties quatref::subjects quatref::fast)
+target_compile_definitions(mutation_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(mutation_test PRIVATE ${PROJECT_SOURCE_DIR}/properties/mutants ${PROJECT_SOURCE_DIR}/tools/subjects)
+
+# The property harness: generators, reports, replay, levels; and `quatref props`.
+quatref_add_test(properties_harness_test LABEL property
+  SOURCES properties_harness_test.cpp LIBS quatref::properties quatref::subjects)
+add_test(NAME cli.props_pass_on_fast COMMAND quatref_cli props --impl fast)
+add_test(NAME cli.props_fail_on_naive
+  COMMAND sh -c "\"$0\" props --impl naive >/dev/null; test $? -eq 1" $<TARGET_FILE:quatref_cli>)
+add_test(NAME cli.props_unknown_law_is_usage_error
+  COMMAND sh -c "\"$0\" props --impl fast --law no_such_law; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
+set_tests_properties(cli.props_pass_on_fast cli.props_fail_on_naive cli.props_unknown_law_is_usage_error PROPERTIES LABELS cli)
