@@ -1,7 +1,7 @@
 // The laws of properties/ on the implementations that must satisfy all of
 // them: the reference at 60 digits on both backends (Hamilton/active and
 // Shuster/passive), the reference instantiated at double, and quatref::fast
-// (plain, accurate product, batch). One test per (implementation, law); a
+// (plain, accurate product, and the batch API at n = 1 where it has the operation). One test per (implementation, law); a
 // failure prints RapidCheck's minimal counterexample and the replay line.
 // Level and seed: QUATREF_LEVEL, QUATREF_PROPERTY_SEED (properties/README.md).
 #include <quatref/properties/suite.hpp>
@@ -21,6 +21,7 @@ namespace vec = quatref::vec;
 struct target {
     std::string subject;  ///< a built-in subject, or "reference-mpfr" / "reference-cpp_bin_float"
     vec::convention_spec conv;
+    bool complete = true;  ///< has every operation (else laws it cannot run are skipped)
     std::string label() const {
         std::string s = subject + "_" + conv.product + "_" + conv.sense;
         for (char& c : s)
@@ -60,6 +61,7 @@ std::vector<case_> cases() {
     const std::vector<target> targets = {
         {"reference-mpfr", hamilton}, {"reference-mpfr", jpl}, {"reference-cpp_bin_float", hamilton},
         {"reference-double", hamilton}, {"fast", hamilton}, {"fast-accurate", hamilton},
+        {"fast-batch", hamilton, false},
     };
     std::vector<case_> r;
     for (const auto& t : targets)
@@ -71,6 +73,7 @@ class Laws : public testing::TestWithParam<case_> {};
 
 TEST_P(Laws, Hold) {
     const auto& r = result_of(GetParam().t, GetParam().law);
+    if (!GetParam().t.complete && r.st == prop::law_result::status::skipped) GTEST_SKIP() << r.message;
     ASSERT_NE(r.st, prop::law_result::status::skipped) << r.message;
     EXPECT_EQ(r.st, prop::law_result::status::passed) << r.message;
     EXPECT_GT(r.cases, 0);

@@ -56,9 +56,7 @@ std::vector<mutant> build() {
         entry<normalize_tiny_unchanged>("normalize returns q unchanged when |q| < 1e-6",
                                         "a divide-by-zero guard with a far too large epsilon"),
         entry<normalize_nearly_unit_unchanged>(
-            "normalize returns q unchanged when ||q|^2 - 1| < 1e-6", "an 'already unit' shortcut with a loose tolerance",
-            "no law checks normalize, and no normalize vector has ||q|^2 - 1| between 1e-15 and 0.011, so only "
-            "a shortcut tolerance above 0.011 is caught (properties/mutants/README.md)"),
+            "normalize returns q unchanged when ||q|^2 - 1| < 1e-6", "an 'already unit' shortcut with a loose tolerance"),
         // 10, 17: inverse, norm.
         entry<inverse_is_conjugate>("inverse returns the conjugate (right only for unit q)", "eq. 9 with |q| = 1 assumed"),
         entry<norm_overflows>("norm is sqrt(w^2 + x^2 + y^2 + z^2) unscaled: overflows from 1e154, underflows below 1e-154",

@@ -126,6 +126,15 @@ rc::Gen<quat_in> quaternion(int lo, int hi, int spread) {
         rc::gen::inRange(0, spread + 1), rc::gen::inRange(0, spread + 1), rc::gen::inRange(1, 15));
 }
 
+rc::Gen<quat_in> near_unit_quaternion() {
+    return rc::gen::apply(
+        [](quat_in q, double f, int k, int negative) {
+            const double l = 1 + (negative ? -f : f) * std::ldexp(1.0, -k);
+            return quat_in{l * q.w, l * q.x, l * q.y, l * q.z};
+        },
+        rotation(), fraction(), rc::gen::inRange(1, 61), choice(2));
+}
+
 rc::Gen<vec_in> vector(int lo, int hi) {
     return rc::gen::apply(
         [](vec_in d, double f, int e, int mode, int zeros) {

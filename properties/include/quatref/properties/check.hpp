@@ -42,8 +42,12 @@ template <class W, class T> mat3<W> widen(const mat3<T>& m) {
 
 // ---- distances in the wide type ------------------------------------------------------
 template <class W> W abs_w(const W& x) { return x < W(0) ? -x : x; }
-template <class W> W max_w(const W& a, const W& b) { return a < b ? b : a; }
-template <class W> W min_w(const W& a, const W& b) { return a < b ? a : b; }
+template <class W> bool is_nan_w(const W& x) { return !(x == x); }
+/// max and min that keep a NaN (so that one NaN component makes a whole
+/// distance NaN, and every `error <= tolerance` on it fails): a plain
+/// `a < b ? b : a` would drop a NaN b after a finite a.
+template <class W> W max_w(const W& a, const W& b) { return is_nan_w(b) || a < b ? b : a; }
+template <class W> W min_w(const W& a, const W& b) { return is_nan_w(b) || b < a ? b : a; }
 template <class W> W max_diff(const quat<W>& a, const quat<W>& b) {
     return max_w(max_w(abs_w(W(a.w - b.w)), abs_w(W(a.x - b.x))), max_w(abs_w(W(a.y - b.y)), abs_w(W(a.z - b.z))));
 }

@@ -31,6 +31,10 @@ rc::Gen<quat_in> rotation();
 /// own 2^-s (s in [0, spread]: components 2^spread apart, down to subnormal)
 /// or set to zero. Never the zero quaternion.
 rc::Gen<quat_in> quaternion(int lo, int hi, int spread);
+/// A quaternion near the unit sphere: a rotation() times 1 +- f 2^-k, k in
+/// [1, 60] (the scale rounded into the components: not a power of two), where
+/// "already unit, skip the work" shortcuts go wrong.
+rc::Gen<quat_in> near_unit_quaternion();
 /// A vector: uniform direction on S^2 times (1 + f) 2^e, e in [lo, hi]; with
 /// probability 1/8 one or two components are exactly zero.
 rc::Gen<vec_in> vector(int lo, int hi);

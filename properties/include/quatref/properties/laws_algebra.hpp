@@ -151,6 +151,19 @@ struct algebra : law_base<Ops> {
                        show_real(ops.norm(ops.product(A, Bq))));
     }
 
+    /// normalize(q) = q/|q| per component within B_n ulp, i.e. 2 B_n u |x_i|
+    /// (an ulp is at most 2u relative), for q near the unit sphere (1 +- f 2^-k:
+    /// where a "nearly unit already" shortcut breaks) and across the exponent range.
+    static void normalize_is_q_over_norm(const Ops& ops) {
+        const auto q = *rc::gen::oneOf(gen::near_unit_quaternion(), gen::quaternion(-400, 400, 40)).as("q");
+        const quat<W> got = widen<W>(ops.normalize(lift<R>(q))), want = ref::normalize(lift<W>(q));
+        const W u = ops.u(), rel = W(2) * B("normalize") * u;
+        for (int i = 0; i < 4; ++i)
+            require_within("normalize component " + std::to_string(i) + " against q/|q|",
+                           abs_w(W(ref::component(got, i) - ref::component(want, i))),
+                           rel * abs_w(ref::component(want, i)) + ops.underflow(), u, "2 B_n u |q_i|/|q|", show(got));
+    }
+
     static void add_to(std::vector<law<Ops>>& v) {
         const std::string g = "algebra";
         v.push_back(make_law<Ops>("product_associative", g, {"product"}, 1, "(a b) c = a (b c) within 2 (3 B_p + 2 B_p^2 u) u |a||b||c|", product_associative));
@@ -160,6 +173,7 @@ struct algebra : law_base<Ops> {
         v.push_back(make_law<Ops>("conjugate_of_product", g, {"product", "conjugate"}, 1, "(a b)* = b* a*", conjugate_of_product));
         v.push_back(make_law<Ops>("inverse_identity", g, {"product", "inverse"}, 1, "q q^-1 = q^-1 q = 1", inverse_identity));
         v.push_back(make_law<Ops>("inverse_is_conjugate_over_squared_norm", g, {"inverse", "squared_norm"}, 1, "q^-1 = q* / |q|^2", inverse_is_conjugate_over_squared_norm));
+        v.push_back(make_law<Ops>("normalize_is_q_over_norm", g, {"normalize"}, 1, "normalize(q) = q/|q|, near the unit sphere too", normalize_is_q_over_norm));
         v.push_back(make_law<Ops>("norm_multiplicative", g, {"product", "norm"}, 1, "|a b| = |a| |b|", norm_multiplicative));
     }
 };
