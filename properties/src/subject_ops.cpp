@@ -40,6 +40,9 @@ subject_ops::subject_ops(vec::subject& s) : s_(&s), conv_(s.convention()) {}
 bool subject_ops::has(const std::string& op) const {
     auto it = has_.find(op);
     if (it != has_.end()) return it->second;
+    bool in_catalogue = false;
+    for (const auto& o : vec::operations()) in_catalogue = in_catalogue || o.name == op;
+    if (!in_catalogue) return has_[op] = false;  // e.g. opposite_product: the reference's alone
     const auto r = s_->call(op, probe_input(op));
     return has_[op] = r.st != vec::call_result::status::unsupported;
 }

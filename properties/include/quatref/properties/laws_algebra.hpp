@@ -58,6 +58,18 @@ struct algebra : law_base<Ops> {
                        "(2 B_p + 2 + 2 B_p u) u |a|(|b| + |c|)", show(l2) + " vs " + show(r2));
     }
 
+    /// a (.) b = b (x) a (eqs. 5, 6): the convention's product against the other
+    /// one with the factors swapped, each within B_p u |a||b| per component.
+    /// Only the reference has both products.
+    static void products_mirror_each_other(const Ops& ops) {
+        const auto a = *gen::quaternion(-250, 250, 40).as("a"), b = *gen::quaternion(-250, 250, 40).as("b");
+        const auto A = lift<R>(a), Bq = lift<R>(b);
+        const auto l = ops.product(A, Bq), r = ops.opposite_product(Bq, A);
+        const W u = ops.u(), s = nrm(a) * nrm(b);
+        require_within("product(a, b) against the other convention's product(b, a)", max_diff(widen<W>(l), widen<W>(r)),
+                       W(2) * B("product") * u * s + ops.underflow() * s, u, "2 B_p u |a||b|", show(l) + " vs " + show(r));
+    }
+
     /// Products of signed, power-of-two multiples of 1, i, j, k are exact
     /// (every component is one product of two powers of two, plus zeros), and
     /// follow the convention's table: Hamilton i j = k, Shuster i j = -k (eqs. 1, 6).
@@ -169,6 +181,7 @@ struct algebra : law_base<Ops> {
         v.push_back(make_law<Ops>("product_associative", g, {"product"}, 1, "(a b) c = a (b c) within 2 (3 B_p + 2 B_p^2 u) u |a||b||c|", product_associative));
         v.push_back(make_law<Ops>("product_distributive", g, {"product", "add"}, 1, "a (b + c) = a b + a c and (b + c) a = b a + c a", product_distributive));
         v.push_back(make_law<Ops>("product_basis_rules", g, {"product"}, 1, "1, i, j, k multiply exactly by the convention's table", product_basis_rules));
+        v.push_back(make_law<Ops>("products_mirror_each_other", g, {"product", "opposite_product"}, 1, "a (.) b = b (x) a (the reference: both products)", products_mirror_each_other));
         v.push_back(make_law<Ops>("commutator", g, {"product"}, 1, "a b - b a = +-2 [0, vec a x vec b]: commuting pairs are exactly the parallel ones", commutator));
         v.push_back(make_law<Ops>("conjugate_of_product", g, {"product", "conjugate"}, 1, "(a b)* = b* a*", conjugate_of_product));
         v.push_back(make_law<Ops>("inverse_identity", g, {"product", "inverse"}, 1, "q q^-1 = q^-1 q = 1", inverse_identity));

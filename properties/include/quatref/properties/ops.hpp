@@ -63,6 +63,8 @@ public:
     quat<double> add(const quat<double>& a, const quat<double>& b) const;
     quat<double> conjugate(const quat<double>& a) const;
     quat<double> product(const quat<double>& a, const quat<double>& b) const;
+    /// A subject has one product (its convention's): never available.
+    quat<double> opposite_product(const quat<double>&, const quat<double>&) const { throw refused("opposite_product is not available"); }
     double squared_norm(const quat<double>& a) const;
     double norm(const quat<double>& a) const;
     quat<double> normalize(const quat<double>& a) const;

@@ -30,6 +30,9 @@ public:
     quat<T> add(const quat<T>& a, const quat<T>& b) const { return ref::add(a, b); }
     quat<T> conjugate(const quat<T>& a) const { return ref::conjugate(a); }
     quat<T> product(const quat<T>& a, const quat<T>& b) const { return shuster() ? ref::shuster(a, b) : ref::hamilton(a, b); }
+    /// The other convention's product (eq. 6 for Hamilton, eq. 5 for Shuster): only
+    /// the reference has both, so only it runs the law that relates them.
+    quat<T> opposite_product(const quat<T>& a, const quat<T>& b) const { return shuster() ? ref::hamilton(a, b) : ref::shuster(a, b); }
     T squared_norm(const quat<T>& a) const { return ref::squared_norm(a); }
     T norm(const quat<T>& a) const { return ref::norm(a); }
     quat<T> normalize(const quat<T>& a) const { return wrap([&] { return ref::normalize(a); }); }
