@@ -64,23 +64,18 @@ std::vector<case_> cases() {
         {"fast-batch", hamilton, false},
     };
     std::vector<case_> r;
-    for (const auto& t : targets)
-        for (const auto& l : prop::catalogue()) r.push_back({t, l.name});
+    for (const auto& t : targets) {
+        const bool reference = t.subject.rfind("reference-", 0) == 0 && t.subject != "reference-double";
+        for (const auto& l : prop::catalogue(reference)) r.push_back({t, l.name});
+    }
     return r;
 }
-
-bool t_is_subject(const target& t) { return t.subject.rfind("reference-", 0) != 0 || t.subject == "reference-double"; }
 
 class Laws : public testing::TestWithParam<case_> {};
 
 TEST_P(Laws, Hold) {
     const auto& r = result_of(GetParam().t, GetParam().law);
     if (!GetParam().t.complete && r.st == prop::law_result::status::skipped) GTEST_SKIP() << r.message;
-    // A law that needs more than the catalogue's operations (the reference's second product)
-    // skips on every subject; any other skip on a complete implementation is a failure.
-    if (r.st == prop::law_result::status::skipped && r.message.find("opposite_product") != std::string::npos &&
-        t_is_subject(GetParam().t))
-        GTEST_SKIP() << r.message;
     ASSERT_NE(r.st, prop::law_result::status::skipped) << r.message;
     EXPECT_EQ(r.st, prop::law_result::status::passed) << r.message;
     EXPECT_GT(r.cases, 0);

@@ -30,7 +30,7 @@ int cmd_props(int argc, char** argv) {
         else if (a == "--list") list = true;
         else throw usage_error("unknown option " + a);
     }
-    const auto laws = prop::catalogue();
+    const auto laws = prop::catalogue(true);
     if (list) {
         for (const auto& l : laws) std::printf("%-40s %-17s %s\n", l.name.c_str(), l.group.c_str(), l.statement.c_str());
         return 0;

@@ -8,9 +8,10 @@ std::vector<law_result> run_on_subject(vec::subject& s, const run_options& o) {
     return detail::run_laws(ops, o);
 }
 
-std::vector<law_info> catalogue() {
+std::vector<law_info> catalogue(bool include_reference_only) {
     std::vector<law_info> r;
-    for (const auto& l : detail::all_laws<subject_ops>()) r.push_back(l);
+    for (const auto& l : detail::all_laws<subject_ops>())
+        if (include_reference_only || !l.reference_only) r.push_back(l);
     return r;
 }
 

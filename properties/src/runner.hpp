@@ -44,6 +44,7 @@ std::vector<law_result> run_laws(const Ops& ops, const run_options& o) {
     std::vector<law_result> out;
     for (const auto& l : all_laws<Ops>()) {
         if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), l.name) == o.only.end()) continue;
+        if (l.reference_only && !Ops::is_reference) continue;
         law_result r;
         r.name = l.name, r.group = l.group;
         r.seed = o.seed ^ fnv1a64(l.name);

@@ -13,6 +13,7 @@ struct law_info {
     std::vector<std::string> needs;  ///< catalogue operations it calls
     int cost = 1;                    ///< test cases are divided by this (expensive laws run fewer)
     std::string statement;           ///< the law and its tolerance, in words
+    bool reference_only = false;     ///< relates operations only the reference has (both products)
 };
 
 template <class Ops>

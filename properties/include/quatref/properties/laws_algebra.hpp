@@ -182,6 +182,7 @@ struct algebra : law_base<Ops> {
         v.push_back(make_law<Ops>("product_distributive", g, {"product", "add"}, 1, "a (b + c) = a b + a c and (b + c) a = b a + c a", product_distributive));
         v.push_back(make_law<Ops>("product_basis_rules", g, {"product"}, 1, "1, i, j, k multiply exactly by the convention's table", product_basis_rules));
         v.push_back(make_law<Ops>("products_mirror_each_other", g, {"product", "opposite_product"}, 1, "a (.) b = b (x) a (the reference: both products)", products_mirror_each_other));
+        v.back().reference_only = true;
         v.push_back(make_law<Ops>("commutator", g, {"product"}, 1, "a b - b a = +-2 [0, vec a x vec b]: commuting pairs are exactly the parallel ones", commutator));
         v.push_back(make_law<Ops>("conjugate_of_product", g, {"product", "conjugate"}, 1, "(a b)* = b* a*", conjugate_of_product));
         v.push_back(make_law<Ops>("inverse_identity", g, {"product", "inverse"}, 1, "q q^-1 = q^-1 q = 1", inverse_identity));

@@ -49,6 +49,7 @@ class subject_ops {
 public:
     using real = double;
     using wide = ref::bin_real_t<60>;
+    static constexpr bool is_reference = false;
 
     explicit subject_ops(vec::subject& s);
     std::string name() const { return s_->name(); }

@@ -17,6 +17,7 @@ class reference_ops {
 public:
     using real = T;
     using wide = Wide;
+    static constexpr bool is_reference = true;
 
     reference_ops(std::string name, vec::convention_spec c) : name_(std::move(name)), conv_(std::move(c)) {}
     std::string name() const { return name_; }

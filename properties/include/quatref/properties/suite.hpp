@@ -41,8 +41,9 @@ struct law_result {
     std::uint64_t seed = 0;     ///< the law's RapidCheck seed
 };
 
-/// Every law, whatever implementation it would run on.
-std::vector<law_info> catalogue();
+/// The laws a subject runs (include_reference_only: also those that need what
+/// only the reference has, such as both products).
+std::vector<law_info> catalogue(bool include_reference_only = false);
 
 /// The laws on a subject (in-process adapter or protocol subject) in its own
 /// convention. Laws whose operations the subject lacks are skipped.
