@@ -37,6 +37,11 @@ struct subject_options {
     std::unique_ptr<vec::subject> make() const;
 };
 
+/// The vectors `check` and `gate` read by default: the installed level-1 set
+/// beside an installed tool (<prefix>/share/quatref/vectors, found from
+/// /proc/self/exe), else the source tree's vectors/.
+std::string default_vectors_dir();
+
 int cmd_selftest(int argc, char** argv);
 int cmd_gen(int argc, char** argv);
 int cmd_check(int argc, char** argv);

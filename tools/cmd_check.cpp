@@ -15,7 +15,7 @@ namespace quatref::cli {
 int cmd_check(int argc, char** argv) {
     subject_options so;
     std::string json_out, junit_out;
-    std::filesystem::path vectors = std::filesystem::path(QUATREF_SOURCE_DIR) / "vectors";
+    std::filesystem::path vectors = default_vectors_dir();
     bool all_flags = false, quiet = false;
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];

@@ -42,7 +42,7 @@ std::string failing_flags(const vec::check_report& r) {
 }  // namespace
 
 int cmd_gate(int argc, char** argv) {
-    std::filesystem::path vectors = std::filesystem::path(QUATREF_SOURCE_DIR) / "vectors";
+    std::filesystem::path vectors = default_vectors_dir();
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--vectors") vectors = option_value(argc, argv, i);

@@ -3,7 +3,20 @@
 #include <exec_subject.hpp>
 #include <subject.hpp>
 
+#include <filesystem>
+#include <system_error>
+
 namespace quatref::cli {
+
+std::string default_vectors_dir() {
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const auto installed = exe.parent_path().parent_path() / "share" / "quatref" / "vectors";
+        if (std::filesystem::exists(installed / "MANIFEST.sha256", ec)) return installed.string();
+    }
+    return (std::filesystem::path(QUATREF_SOURCE_DIR) / "vectors").string();
+}
 
 bool subject_options::parse(int argc, char** argv, int& i) {
     const std::string a = argv[i];

@@ -34,5 +34,8 @@ set -e
 [ "$status" -eq 0 ] || { echo "run-consumer-test: the example does not build" >&2; exit 1; }
 built=$SECONDS
 ctest --test-dir "$example_build" --output-on-failure --parallel "$jobs"
+# The installed tool finds the installed vectors by itself (no --vectors, no source tree).
+(cd / && "$prefix/bin/quatref" check --impl fast --quiet) ||
+  { echo "run-consumer-test: the installed quatref check failed on its installed vectors" >&2; exit 1; }
 echo "run-consumer-test: passed in $((SECONDS - start)) s: quatref built and installed in $prefix" \
   "$((installed - start)) s, the example configured and built $((built - installed)) s, tested $((SECONDS - built)) s"
