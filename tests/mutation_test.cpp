@@ -11,6 +11,7 @@
 
 #include <builtin_adapters.hpp>
 #include <check.hpp>
+#include <fast_adapter.hpp>
 
 #include <gtest/gtest.h>
 
@@ -160,6 +161,64 @@ TEST(MutationControl, FastPassesBoth) {
     EXPECT_TRUE(r.o.laws_failed.empty()) << join(r.o.laws_failed);
     EXPECT_TRUE(r.o.laws_skipped.empty()) << join(r.o.laws_skipped);
 }
+
+// The control in every convention quatref::fast can declare: the adapter of
+// fast with the convention's product (eq. 5 or 6), sense (active R or passive
+// A = R^T, and the matrix conversions to match) and error quaternion (eq. 23
+// with the convention's product), and either storage order (the checker reads
+// that convention's groups; values reach the adapter in canonical order).
+namespace conv {
+namespace f = quatref::fast;
+using namespace quatref::vec::fast_subject;
+template <bool Shuster, bool Passive, bool ScalarLast>
+struct fast_declaring : fast_adapter {
+    static vec::convention_spec convention() {
+        return {Shuster ? "shuster" : "hamilton", ScalarLast ? "scalar_last" : "scalar_first", Passive ? "passive" : "active"};
+    }
+    static vec::quat_d product(const vec::quat_d& a, const vec::quat_d& b) {
+        return out(Shuster ? f::shuster_product(in(a), in(b)) : f::product(in(a), in(b)));
+    }
+    static vec::vec3_d rotate(const vec::quat_d& q, const vec::vec3_d& v) {
+        return out(Passive ? f::rotate_passive(in(q), in(v)) : f::rotate(in(q), in(v)));
+    }
+    static vec::mat3_d to_matrix(const vec::quat_d& q) { return out(Passive ? f::to_matrix_passive(in(q)) : f::to_matrix(in(q))); }
+    static vec::quat_d from_matrix(const vec::mat3_d& m) { return out(Passive ? f::from_matrix_passive(in(m)) : f::from_matrix(in(m))); }
+    static vec::quat_d error_quaternion(const vec::quat_d& q, const vec::quat_d& qd) {
+        if (!Shuster) return fast_adapter::error_quaternion(q, qd);
+        f::detail::require_finite(in(q), "error_quaternion");
+        return out(f::shuster_product(in(q), f::inverse(in(qd))));  // q (x) qd^-1
+    }
+};
+using factory = std::unique_ptr<vec::subject> (*)();
+const std::vector<std::pair<std::string, factory>>& all() {
+    static const std::vector<std::pair<std::string, factory>> v = {
+        {"hamilton_active_scalar_first", vec::make_static_subject<fast_declaring<false, false, false>>},
+        {"hamilton_active_scalar_last", vec::make_static_subject<fast_declaring<false, false, true>>},
+        {"hamilton_passive_scalar_first", vec::make_static_subject<fast_declaring<false, true, false>>},
+        {"hamilton_passive_scalar_last", vec::make_static_subject<fast_declaring<false, true, true>>},
+        {"shuster_active_scalar_first", vec::make_static_subject<fast_declaring<true, false, false>>},
+        {"shuster_active_scalar_last", vec::make_static_subject<fast_declaring<true, false, true>>},
+        {"shuster_passive_scalar_first", vec::make_static_subject<fast_declaring<true, true, false>>},
+        {"shuster_passive_scalar_last", vec::make_static_subject<fast_declaring<true, true, true>>},
+    };
+    return v;
+}
+}  // namespace conv
+
+class MutationControlConvention : public testing::TestWithParam<std::size_t> {};
+
+TEST_P(MutationControlConvention, FastPassesBoth) {
+    const auto& [name, make] = conv::all().at(GetParam());
+    auto s = make();
+    const outcome o = run_both(*s);
+    EXPECT_GT(o.vector_tests, 1000) << name;  // read, not vacuous (scalar-last groups exist only for quaternion operations)
+    EXPECT_EQ(o.vector_failures, 0) << name << ": " << o.first_vector;
+    EXPECT_TRUE(o.laws_failed.empty()) << name << ": " << join(o.laws_failed);
+    EXPECT_TRUE(o.laws_skipped.empty()) << name << ": " << join(o.laws_skipped);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryConvention, MutationControlConvention, testing::Range<std::size_t>(0, conv::all().size()),
+                         [](const testing::TestParamInfo<std::size_t>& i) { return conv::all().at(i.param).first; });
 
 // The known survivor is really wrong (not an artefact of a tight contract):
 // for |q| = 1 + 2^-24 it returns q itself, 2^28 ulps from q/|q| (budget: 4).
