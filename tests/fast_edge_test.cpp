@@ -920,6 +920,26 @@ TEST(Exp, SmallAngleLimits) {
     }
 }
 
+// Regression from the level-2 run of exp_log (test 89131a6771fc650e): e^w
+// overflows for w > ln(DBL_MAX) = 709.78, yet e^w cos|v| and e^w sin|v| v_i/|v|
+// are finite when |cos|v||, |sin|v| v_i/|v|| < e^(709.78 - w). fast::exp gave inf.
+TEST(Exp, ScalarPartBeyondTheOverflowOfEToTheW) {
+    const quat cases[] = {
+        {std::ldexp(0x1.62e4d07c5cdd8p+0, 9), -std::ldexp(0x1.a971085122654p+0, 10), std::ldexp(0x1.a96ff6fd36831p+0, 11),
+         -std::ldexp(0x1.4ed0572a2e0acp+0, 10)},
+        {709.8, 0.78539816339744828, 0, 0},  // |v| ~ pi/4: both parts ~0.707 e^w < DBL_MAX
+    };
+    for (const quat& a : cases) {
+        const lv v{a.x, a.y, a.z};
+        const ld vn = norm(v), ew = std::exp(static_cast<ld>(a.w)), f = ew * std::sin(vn) / vn;
+        const lq want{ew * std::cos(vn), f * v.x, f * v.y, f * v.z};
+        ASSERT_LT(std::fabs(want.w), static_cast<ld>(std::numeric_limits<double>::max())) << str(a);
+        const quat e = fq::exp(a);
+        EXPECT_TRUE(std::isfinite(e.w) && std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.z)) << str(a);
+        EXPECT_LE(normwise_u(e, want, ew), exp_budget(static_cast<double>(vn))) << str(a);
+    }
+}
+
 TEST(Log, SmallAnglesAndNegativeReals) {
     // log q = [ln|q|, atan2(|v|, w) v/|v|] (principal value, no canonical
     // sign); for a negative real q the axis (1, 0, 0). Budget 10u normwise,

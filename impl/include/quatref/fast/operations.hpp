@@ -330,7 +330,16 @@ inline quat propagate(const quat& q, const vec3& w, double dt) {
 inline quat exp(const quat& a) {
     detail::require_finite(a, "exp");
     const double vn = detail::length({a.x, a.y, a.z});
-    const double e = std::exp(a.w), f = e * detail::sinc(vn);
+    const double e = std::exp(a.w);
+    if (std::isinf(e)) [[unlikely]] {
+        // e^w beyond DBL_MAX (w > 709.78) while e^w cos|v| and e^w sin|v| v_i/|v|
+        // may be finite: e^(w/2) twice (w/2 is exact), one rounding more per
+        // component (u) and e^(w/2)'s error twice (2 x 2u) instead of e^w's 2u:
+        // 3u more, within the 16 + 3|v| u budget's room (found by a level-2 run).
+        const double h = std::exp(a.w / 2), g = h * detail::sinc(vn);
+        return {(h * std::cos(vn)) * h, (g * a.x) * h, (g * a.y) * h, (g * a.z) * h};
+    }
+    const double f = e * detail::sinc(vn);
     return {e * std::cos(vn), f * a.x, f * a.y, f * a.z};
 }
 /// [ln|q|, atan2(|v|, w) v/|v|]; zero and non-finite refused.
