@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""A quatref subject (tools/PROTOCOL.md) for scipy.spatial.transform.Rotation.
+
+    quatref check --exec '/usr/bin/python3 tools/adapters/scipy_adapter.py' \
+                  --convention hamilton,active,scalar_last
+
+It calls scipy as its users would and translates only the layout. scipy's
+convention (documented): quaternions are scalar-last (x, y, z, w) in from_quat
+and as_quat; as_matrix and apply are the active rotation; r1 * r2 is "r2 then
+r1", whose quaternion is the Hamilton product r1 (.) r2. So the subject is
+hamilton,active,scalar_last.
+
+scipy normalises every quaternion on input (Rotation.from_quat) and raises
+ValueError on a zero or NaN norm: that is the library's behaviour and is kept,
+so for instance `product` of non-unit quaternions answers the product of the
+normalised ones. Where scipy raises, the answer is "error"; results are never
+corrected. Operations Rotation lacks are answered "unsupported".
+"""
+import sys
+import warnings
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation, Slerp
+
+warnings.simplefilter("ignore")  # numpy's RuntimeWarnings only print; results are untouched
+
+# ---- operations (quaternions scalar-last, as on the wire and in scipy) -----------
+
+
+def product(a, b):
+    return (Rotation.from_quat(a) * Rotation.from_quat(b)).as_quat()
+
+
+def normalize(a):
+    return Rotation.from_quat(a).as_quat()
+
+
+def inverse(a):
+    return Rotation.from_quat(a).inv().as_quat()
+
+
+def rotate(q, v):
+    return Rotation.from_quat(q).apply(v)
+
+
+def to_matrix(q):
+    return Rotation.from_quat(q).as_matrix().ravel()  # row-major
+
+
+def from_matrix(m):
+    return Rotation.from_matrix(np.reshape(m, (3, 3))).as_quat()
+
+
+def from_rotation_vector(r):
+    return Rotation.from_rotvec(r).as_quat()
+
+
+def to_rotation_vector(q):
+    return Rotation.from_quat(q).as_rotvec()
+
+
+def slerp(a, b, t):
+    return Slerp([0.0, 1.0], Rotation.from_quat([a, b]))(t[0]).as_quat()
+
+
+def angle_between(a, b):
+    return [(Rotation.from_quat(a).inv() * Rotation.from_quat(b)).magnitude()]
+
+
+# ---- the protocol ----------------------------------------------------------------
+
+OPERATIONS = {  # name: (function, input kinds 'q' quaternion, 'v' vector, 'm' matrix, 's' scalar)
+    "product": (product, "qq"), "normalize": (normalize, "q"), "inverse": (inverse, "q"),
+    "rotate": (rotate, "qv"), "to_matrix": (to_matrix, "q"), "from_matrix": (from_matrix, "m"),
+    "from_rotation_vector": (from_rotation_vector, "v"), "to_rotation_vector": (to_rotation_vector, "q"),
+    "slerp": (slerp, "qqs"), "angle_between": (angle_between, "qq"),
+}
+SIZES = {"q": 4, "v": 3, "m": 9, "s": 1}
+
+
+def answer(line):
+    words = line.split()
+    op, args = words[0], words[1:]
+    if op not in OPERATIONS:
+        return "unsupported"
+    fn, kinds = OPERATIONS[op]
+    try:
+        nums = [float.fromhex(a) for a in args]
+    except ValueError:
+        return "error malformed request: a number is not a hex float"
+    need = sum(SIZES[k] for k in kinds)
+    if len(nums) != need:
+        return "error malformed request: %s takes %d numbers, got %d" % (op, need, len(nums))
+    inputs, k = [], 0
+    for kind in kinds:
+        inputs.append(np.array(nums[k:k + SIZES[kind]], dtype=np.float64))
+        k += SIZES[kind]
+    try:
+        out = fn(*inputs)
+    except Exception as e:  # scipy refuses: ValueError (zero/NaN norm, t outside [0, 1], ...)
+        return "error %s: %s" % (type(e).__name__, " ".join(str(e).split()))
+    return "ok " + " ".join(float.hex(float(x)) for x in np.ravel(out))
+
+
+def main():
+    for raw in sys.stdin:
+        line = raw.strip()
+        if line.startswith("quatref-protocol"):
+            print("hello scipy scipy %s (numpy %s, Python %d.%d)" % ((scipy.__version__, np.__version__) + sys.version_info[:2]),
+                  flush=True)
+        elif line == "quit":
+            return
+        elif line:
+            print(answer(line), flush=True)
+
+
+if __name__ == "__main__":
+    main()
