@@ -158,3 +158,12 @@ add_test(NAME cli.props_fail_on_naive
 add_test(NAME cli.props_unknown_law_is_usage_error
   COMMAND sh -c "\"$0\" props --impl fast --law no_such_law; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
 set_tests_properties(cli.props_pass_on_fast cli.props_fail_on_naive cli.props_unknown_law_is_usage_error PROPERTIES LABELS cli)
+
+# The library adapters of tools/adapters/ (issue 6): handshake, exact layout
+# cases and protocol framing per adapter; skipped (77) when the library is not
+# there (python3 without scipy; node without tools/adapters/js/node_modules).
+foreach(adapter scipy threejs glmatrix-float32 glmatrix-array)
+  add_test(NAME vectors.adapter_${adapter}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/protocol_adapters_test.sh ${PROJECT_SOURCE_DIR} ${adapter})
+  set_tests_properties(vectors.adapter_${adapter} PROPERTIES LABELS vectors SKIP_RETURN_CODE 77 TIMEOUT 120)
+endforeach()
