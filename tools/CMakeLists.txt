@@ -39,6 +39,61 @@ if(GLM_INCLUDE_DIR)
   target_include_directories(quatref_subjects SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_GLM)
 endif()
+# More C++ libraries as subjects (issue 6, the audit), each only where it is
+# found; QUATREF_SUBJECT_<LIB> tells builtin.cpp (and the tests) which. Their
+# headers go in as SYSTEM includes (-Werror does not judge them).
+# Boost.Math's quaternion ("boost-math"): header-only.
+find_path(BOOST_MATH_QUATERNION_INCLUDE_DIR boost/math/quaternion.hpp)
+if(BOOST_MATH_QUATERNION_INCLUDE_DIR)
+  target_sources(quatref_subjects PRIVATE subjects/boost_math.cpp)
+  target_include_directories(quatref_subjects SYSTEM PRIVATE ${BOOST_MATH_QUATERNION_INCLUDE_DIR})
+  target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_BOOST_MATH)
+endif()
+# Ceres Solver's rotation.h ("ceres"): header-only templates; it includes
+# glog/logging.h, whose DCHECKs (live without NDEBUG) need libglog.
+find_path(CERES_ROTATION_INCLUDE_DIR ceres/rotation.h)
+find_path(GLOG_INCLUDE_DIR glog/logging.h)
+find_package(glog QUIET)
+if(CERES_ROTATION_INCLUDE_DIR AND GLOG_INCLUDE_DIR AND TARGET glog::glog)
+  target_sources(quatref_subjects PRIVATE subjects/ceres.cpp)
+  target_include_directories(quatref_subjects SYSTEM PRIVATE ${CERES_ROTATION_INCLUDE_DIR} ${GLOG_INCLUDE_DIR})
+  target_link_libraries(quatref_subjects PRIVATE glog::glog)
+  target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_CERES)
+endif()
+# orocos KDL ("kdl"): Rotation's quaternion functions live in liborocos-kdl.
+find_package(orocos_kdl QUIET)
+find_path(KDL_INCLUDE_DIR kdl/frames.hpp)
+if(orocos_kdl_FOUND AND KDL_INCLUDE_DIR)
+  target_sources(quatref_subjects PRIVATE subjects/kdl.cpp)
+  target_include_directories(quatref_subjects SYSTEM PRIVATE ${KDL_INCLUDE_DIR})
+  target_link_libraries(quatref_subjects PRIVATE ${orocos_kdl_LIBRARIES})
+  target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_KDL)
+endif()
+# Bullet's LinearMath ("bullet", btScalar = double; "bullet-float", Debian's
+# default float build): header-only for btQuaternion and btMatrix3x3, one
+# translation unit per precision.
+find_path(BULLET_LINEARMATH_INCLUDE_DIR LinearMath/btQuaternion.h PATH_SUFFIXES bullet)
+if(BULLET_LINEARMATH_INCLUDE_DIR)
+  target_sources(quatref_subjects PRIVATE subjects/bullet.cpp subjects/bullet_float.cpp)
+  set_source_files_properties(subjects/bullet.cpp PROPERTIES COMPILE_DEFINITIONS BT_USE_DOUBLE_PRECISION)
+  target_include_directories(quatref_subjects SYSTEM PRIVATE ${BULLET_LINEARMATH_INCLUDE_DIR})
+  target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_BULLET)
+endif()
+# tf2's LinearMath ("tf2"): header-only for Quaternion and Matrix3x3; it has
+# no version macro, so the Debian package's version is passed in.
+find_path(TF2_LINEARMATH_INCLUDE_DIR tf2/LinearMath/Quaternion.h)
+find_path(ROS_MACROS_INCLUDE_DIR ros/macros.h)
+if(TF2_LINEARMATH_INCLUDE_DIR AND ROS_MACROS_INCLUDE_DIR)
+  execute_process(COMMAND dpkg-query -W -f=\${Version} libtf2-dev
+    OUTPUT_VARIABLE QUATREF_TF2_VERSION ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT QUATREF_TF2_VERSION)
+    set(QUATREF_TF2_VERSION "unknown")
+  endif()
+  target_sources(quatref_subjects PRIVATE subjects/tf2.cpp)
+  set_source_files_properties(subjects/tf2.cpp PROPERTIES COMPILE_DEFINITIONS "QUATREF_TF2_VERSION=\"${QUATREF_TF2_VERSION}\"")
+  target_include_directories(quatref_subjects SYSTEM PRIVATE ${TF2_LINEARMATH_INCLUDE_DIR} ${ROS_MACROS_INCLUDE_DIR})
+  target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_TF2)
+endif()
 
 add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp cmd_props.cpp subject_options.cpp)
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)

@@ -24,6 +24,22 @@ const entry kBuiltins[] = {
 #ifdef QUATREF_SUBJECT_GLM
     {"glm", &make_glm_subject},
 #endif
+#ifdef QUATREF_SUBJECT_BOOST_MATH
+    {"boost-math", &make_boost_math_subject},
+#endif
+#ifdef QUATREF_SUBJECT_CERES
+    {"ceres", &make_ceres_subject},
+#endif
+#ifdef QUATREF_SUBJECT_KDL
+    {"kdl", &make_kdl_subject},
+#endif
+#ifdef QUATREF_SUBJECT_BULLET
+    {"bullet", &make_bullet_subject},
+    {"bullet-float", &make_bullet_float_subject},
+#endif
+#ifdef QUATREF_SUBJECT_TF2
+    {"tf2", &make_tf2_subject},
+#endif
 };
 
 }  // namespace

@@ -93,5 +93,27 @@ std::unique_ptr<subject> make_eigen_subject();
 /// glm 0.9.9's dquat, in glm.cpp (built only where glm is found).
 std::unique_ptr<subject> make_glm_subject();
 #endif
+#ifdef QUATREF_SUBJECT_BOOST_MATH
+/// Boost.Math's quaternion<double>, in boost_math.cpp (built only where its header is found).
+std::unique_ptr<subject> make_boost_math_subject();
+#endif
+#ifdef QUATREF_SUBJECT_CERES
+/// Ceres Solver's ceres/rotation.h at double, in ceres.cpp (built only where Ceres is found).
+std::unique_ptr<subject> make_ceres_subject();
+#endif
+#ifdef QUATREF_SUBJECT_KDL
+/// orocos KDL's Rotation, in kdl.cpp (built only where orocos_kdl is found).
+std::unique_ptr<subject> make_kdl_subject();
+#endif
+#ifdef QUATREF_SUBJECT_BULLET
+/// Bullet's LinearMath btQuaternion with btScalar = double, in bullet.cpp (built only where Bullet is found).
+std::unique_ptr<subject> make_bullet_subject();
+/// The same with btScalar = float (Debian's default build), in bullet_float.cpp.
+std::unique_ptr<subject> make_bullet_float_subject();
+#endif
+#ifdef QUATREF_SUBJECT_TF2
+/// tf2's LinearMath Quaternion, in tf2.cpp (built only where tf2's headers are found).
+std::unique_ptr<subject> make_tf2_subject();
+#endif
 
 }  // namespace quatref::vec
