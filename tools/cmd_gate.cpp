@@ -3,12 +3,15 @@
 // vectors and holds each to its expectation (vectors/expectations.cpp): the
 // reference at double and the textbook subject must fail exactly where their
 // formulas are known to break, and the Python example adapter (the text
-// protocol) must pass every operation it implements.
+// protocol) must pass every operation it implements; then the laws of
+// properties/ on the reference at 200 bits and on the implementations that
+// must satisfy every one (fast, fast-accurate, fast-batch, reference-double).
 #include "cli.hpp"
 
 #include <check.hpp>
 #include <exec_subject.hpp>
 #include <expectations.hpp>
+#include <quatref/properties/suite.hpp>
 #include <self_check.hpp>
 
 #include <unistd.h>
@@ -88,6 +91,32 @@ int cmd_gate(int argc, char** argv) {
         line("python-example", r, r.failed() == 0, "tools/adapters/python_example.py over tools/PROTOCOL.md: must pass all it implements");
     } else {
         std::printf("python-example     skipped: %s not found\n", py.c_str());
+    }
+    // The laws of properties/ (level 1, seed 1) on the implementations that must
+    // satisfy all of them, and on the reference at 200 bits.
+    std::printf("\n%-18s %6s %6s %6s %7s  %s\n", "laws (level 1)", "laws", "held", "failed", "skipped", "verdict");
+    auto law_line = [&](const std::string& name, const std::vector<prop::law_result>& r, bool skips_ok) {
+        long held = 0, failed = 0, skipped = 0;
+        std::string failing;
+        for (const auto& x : r) {
+            if (x.st == prop::law_result::status::passed) ++held;
+            if (x.st == prop::law_result::status::failed) ++failed, failing += " " + x.name;
+            if (x.st == prop::law_result::status::skipped) ++skipped;
+        }
+        const bool good = failed == 0 && (skips_ok || skipped == 0) && held > 0;
+        std::printf("%-18s %6zu %6ld %6ld %7ld  %s%s\n", name.c_str(), r.size(), held, failed, skipped,
+                    good ? "as expected" : "UNEXPECTED", failing.c_str());
+        ok &= good;
+    };
+    const prop::run_options lo;
+    law_line("reference-mpfr", prop::run_on_reference("mpfr", {}, lo), false);
+    for (const char* name : {"fast", "fast-accurate", "reference-double"}) {
+        auto s = vec::make_builtin_subject(name);
+        law_line(name, prop::run_on_subject(*s, lo), false);
+    }
+    {
+        auto s = vec::make_builtin_subject("fast-batch");
+        law_line("fast-batch", prop::run_on_subject(*s, lo), true);  // laws of operations it lacks skip
     }
     std::printf("\ngate: %s\n", ok ? "PASSED" : "FAILED");
     return ok ? 0 : 1;
