@@ -167,3 +167,7 @@ foreach(adapter scipy threejs glmatrix-float32 glmatrix-array)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/protocol_adapters_test.sh ${PROJECT_SOURCE_DIR} ${adapter})
   set_tests_properties(vectors.adapter_${adapter} PROPERTIES LABELS vectors SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
+
+# The third-party adapters of tools/subjects (issue 6), each where it is built:
+# exact cases that catch an adapter's layout mistake (not the library's accuracy).
+quatref_add_test(adapters_test LABEL unit SOURCES adapters_test.cpp LIBS quatref::subjects)
