@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -77,12 +79,32 @@ TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
 #ifdef QUATREF_SUBJECT_GLM
     expected.push_back("glm");  // built where glm was found
 #endif
+    // The audit's in-process adapters, each where its library was found; the
+    // (x, y, z, w) APIs declare scalar-last storage.
+    std::vector<std::string> scalar_last;
+#ifdef QUATREF_SUBJECT_BOOST_MATH
+    expected.push_back("boost-math");
+#endif
+#ifdef QUATREF_SUBJECT_CERES
+    expected.push_back("ceres");
+#endif
+#ifdef QUATREF_SUBJECT_KDL
+    expected.push_back("kdl"), scalar_last.push_back("kdl");
+#endif
+#ifdef QUATREF_SUBJECT_BULLET
+    expected.push_back("bullet"), scalar_last.push_back("bullet");
+    expected.push_back("bullet-float"), scalar_last.push_back("bullet-float");
+#endif
+#ifdef QUATREF_SUBJECT_TF2
+    expected.push_back("tf2"), scalar_last.push_back("tf2");
+#endif
     EXPECT_EQ(builtin_subject_names(), expected);
     for (const auto& n : builtin_subject_names()) {
         const auto s = make_builtin_subject(n);
         ASSERT_NE(s, nullptr);
         EXPECT_EQ(s->name(), n);
-        EXPECT_EQ(s->convention(), (convention_spec{"hamilton", "scalar_first", "active"}));
+        const bool last = std::find(scalar_last.begin(), scalar_last.end(), n) != scalar_last.end();
+        EXPECT_EQ(s->convention(), (convention_spec{"hamilton", last ? "scalar_last" : "scalar_first", "active"})) << n;
     }
     EXPECT_EQ(make_builtin_subject("reference-double")->version(), "quatref reference at double");
     EXPECT_EQ(make_builtin_subject("naive")->version(), "textbook formulas");
