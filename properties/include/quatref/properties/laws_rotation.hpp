@@ -48,7 +48,8 @@ struct rotation : law_base<Ops> {
     static void rotation_composition(const Ops& ops) {
         const auto a = *gen::rotation().as("a"), b = *gen::rotation().as("b");
         const auto v = *gen::vector(-500, 500).as("v");
-        const auto A = lift<R>(a), Bq = lift<R>(b), V = lift<R>(v);
+        const auto A = lift<R>(a), Bq = lift<R>(b);
+        const auto V = lift<R>(v);
         const auto c = ops.convention();
         const bool b_first = (c.product == "hamilton") == (c.sense == "active");
         const vec3<W> left = widen<W>(ops.rotate(ops.product(A, Bq), V));
@@ -71,7 +72,8 @@ struct rotation : law_base<Ops> {
         const bool neg = *rc::gen::arbitrary<bool>().as("neg");
         const double l = std::ldexp((neg ? -1 : 1) * (1 + f), e);
         const quat_in lq{l * q.w, l * q.x, l * q.y, l * q.z};
-        const auto Q = lift<R>(q), LQ = lift<R>(lq), V = lift<R>(v);
+        const auto Q = lift<R>(q), LQ = lift<R>(lq);
+        const auto V = lift<R>(v);
         const W u = ops.u(), s = ref::length(lift<W>(v));
         if (ops.has("rotate")) {
             const vec3<W> a = widen<W>(ops.rotate(LQ, V)), b = widen<W>(ops.rotate(Q, V));
