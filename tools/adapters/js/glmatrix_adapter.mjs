@@ -17,7 +17,7 @@
 // row-major). Results are never corrected and inputs never normalised;
 // gl-matrix raises on nothing, so no input is refused. Operations gl-matrix's
 // quat module lacks are answered "unsupported".
-import * as readline from "node:readline";
+import { serve } from "./protocol.mjs";
 import { createRequire } from "node:module";
 import { glMatrix, quat, vec3, mat3 } from "gl-matrix";
 
@@ -30,52 +30,6 @@ else if (ARRAY_TYPE !== "float32") {
   process.exit(2);
 }
 const VERSION = createRequire(import.meta.url)("gl-matrix/package.json").version;
-
-// ---- C99 hexadecimal floating point (the protocol's numbers) -------------------
-
-function parseHex(s) {
-  const m = /^([+-]?)(?:(inf|infinity|nan)|0[xX]([0-9a-fA-F]*)(?:\.([0-9a-fA-F]*))?[pP]([+-]?\d+))$/i.exec(s);
-  if (!m || (m[3] === undefined && m[2] === undefined)) throw new Error(`not a hex float: "${s}"`);
-  const neg = m[1] === "-";
-  if (m[2] !== undefined) {
-    if (m[2].toLowerCase() === "nan") return NaN;
-    return neg ? -Infinity : Infinity;
-  }
-  const ip = m[3] || "", fp = m[4] || "";
-  if (ip.length + fp.length === 0) throw new Error(`not a hex float: "${s}"`);
-  const mant = BigInt("0x" + (ip + fp || "0"));
-  let e = parseInt(m[5], 10) - 4 * fp.length;
-  let v;
-  if (mant === 0n) v = 0;
-  else {
-    const bits = mant.toString(2).length;
-    // x in [1, 2) exactly (the checker sends at most 53 significant bits), value x 2^E
-    const x = Number(mant) / 2 ** (bits - 1);
-    const E = e + bits - 1;
-    if (E > 1023) v = Infinity;
-    else if (E >= -1022) v = x * 2 ** E;
-    else if (E < -1100) v = 0;
-    else v = (x * 2 ** (E + 1074)) * 2 ** -1074;  // one rounding into the subnormals
-  }
-  return neg ? -v : v;
-}
-
-function formatHex(x) {
-  if (Number.isNaN(x)) return "nan";
-  if (x === Infinity) return "inf";
-  if (x === -Infinity) return "-inf";
-  const dv = new DataView(new ArrayBuffer(8));
-  dv.setFloat64(0, x);
-  const hi = dv.getUint32(0), lo = dv.getUint32(4);
-  const sign = hi >>> 31 ? "-" : "";
-  const bexp = (hi >>> 20) & 0x7ff;
-  const frac = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
-  if (bexp === 0 && frac === 0n) return sign + "0x0p+0";
-  let digits = frac.toString(16).padStart(13, "0").replace(/0+$/, "");
-  const lead = bexp === 0 ? "0" : "1";
-  const e = bexp === 0 ? -1022 : bexp - 1023;
-  return `${sign}0x${lead}${digits ? "." + digits : ""}p${e < 0 ? "-" : "+"}${Math.abs(e)}`;
-}
 
 // ---- the operations: wire quaternions are [x, y, z, w], gl-matrix's own order ---
 
@@ -109,35 +63,4 @@ const OPERATIONS = {  // name: [input sizes, function]
   angle_between: [[4, 4], (a, b) => [quat.getAngle(Q(a), Q(b))]],
 };
 
-function answer(line) {
-  const words = line.split(" ").filter((w) => w.length > 0);
-  const op = words[0];
-  if (!Object.hasOwn(OPERATIONS, op)) return "unsupported";
-  const [sizes, fn] = OPERATIONS[op];
-  let nums;
-  try {
-    nums = words.slice(1).map(parseHex);
-  } catch (e) {
-    return "error malformed request: " + e.message;
-  }
-  const need = sizes.reduce((s, n) => s + n, 0);
-  if (nums.length !== need) return `error malformed request: ${op} takes ${need} numbers, got ${nums.length}`;
-  const inputs = [];
-  let k = 0;
-  for (const n of sizes) { inputs.push(nums.slice(k, k + n)); k += n; }
-  try {
-    return "ok " + fn(...inputs).map(formatHex).join(" ");
-  } catch (e) {
-    return "error " + String(e && e.message ? e.message : e).replace(/\s+/g, " ");
-  }
-}
-
-const rl = readline.createInterface({ input: process.stdin, crlfDelay: Infinity, terminal: false });
-for await (const raw of rl) {
-  const line = raw.replace(/\r$/, "").trim();
-  if (line.startsWith("quatref-protocol")) process.stdout.write(`hello glmatrix-${ARRAY_TYPE} gl-matrix ${VERSION} (${ARRAY_TYPE === "array" ? "Array" : "Float32Array"} storage, node ${process.versions.node})\n`);
-  else if (line === "quit") break;
-  else if (line) process.stdout.write(answer(line) + "\n");
-}
-rl.close();
-process.stdin.destroy();
+await serve(`glmatrix-${ARRAY_TYPE} gl-matrix ${VERSION} (${ARRAY_TYPE === "array" ? "Array" : "Float32Array"} storage, node ${process.versions.node})`, OPERATIONS);
