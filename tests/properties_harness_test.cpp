@@ -35,9 +35,9 @@ RC_GTEST_PROP(Generators, RotationsAreUnitToRounding, ()) {
 RC_GTEST_PROP(Generators, QuaternionsAreNonZeroAndWithinTheirExponentRange, ()) {
     const auto q = *gen::quaternion(-250, 250, 40);
     const W n = norm_of(q);
-    RC_ASSERT(n > W(0));
-    RC_ASSERT(n <= ldexp(W(1), 251));
-    RC_ASSERT(n >= ldexp(W(1), -250 - 42));  // a component scaled by at most 2^-40, direction >= 1/2
+    // The largest component is in [2^e, 2^(e+1)), so |q| is in [2^e, 2 * 2^(e+1)).
+    RC_ASSERT(n >= ldexp(W(1), -250));
+    RC_ASSERT(n < ldexp(W(1), 252));
 }
 
 RC_GTEST_PROP(Generators, VectorsAreNonZero, ()) {

@@ -118,8 +118,13 @@ rc::Gen<quat_in> quaternion(int lo, int hi, int spread) {
                 if (mode == 1) c[i] = std::ldexp(c[i], -s[i]);
                 if (mode == 2 && (zeros >> i & 1)) c[i] = 0;
             }
-            for (double& x : c) x = std::ldexp(x, e);
-            if (c[0] == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0) c[0] = std::ldexp(1.0, e);
+            if (c[0] == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0) c[0] = 1;
+            // Scale (exactly, by a power of two) so that the largest component is in
+            // [2^e, 2^(e+1)): |q| in [2^e, 2^(e+2)) whatever was zeroed or spread, the
+            // bound the laws' partial-scale (underflow) arguments rest on.
+            const double m = std::fmax(std::fmax(std::fabs(c[0]), std::fabs(c[1])), std::fmax(std::fabs(c[2]), std::fabs(c[3])));
+            const int k = e - std::ilogb(m);
+            for (double& x : c) x = std::ldexp(x, k);
             return quat_in{c[0], c[1], c[2], c[3]};
         },
         rotation(), exponent(lo, hi), choice(3), rc::gen::inRange(0, spread + 1), rc::gen::inRange(0, spread + 1),

@@ -26,10 +26,11 @@ rc::Gen<quat_in> uniform_unit_quaternion();
 /// (w = 0), about a uniform axis, either sign. Components are computed so that
 /// no cancellation happens near pi (w = sin(d/2) for the angle pi - d).
 rc::Gen<quat_in> rotation();
-/// A non-unit quaternion: a rotation() direction scaled by 2^e, e in
-/// [lo, hi], and with probability 1/3 each component further scaled by its
-/// own 2^-s (s in [0, spread]: components 2^spread apart, down to subnormal)
-/// or set to zero. Never the zero quaternion.
+/// A non-unit quaternion: a rotation() direction, with probability 1/3 each
+/// component further scaled by its own 2^-s (s in [0, spread]: components up
+/// to 2^spread apart) or set to zero, then scaled exactly so that its largest
+/// component is in [2^e, 2^(e+1)), e in [lo, hi]: |q| in [2^e, 2^(e+2)).
+/// Never the zero quaternion. (Subnormal components are the vectors' job.)
 rc::Gen<quat_in> quaternion(int lo, int hi, int spread);
 /// A quaternion near the unit sphere: a rotation() times 1 +- f 2^-k, k in
 /// [1, 60] (the scale rounded into the components: not a power of two), where
