@@ -171,3 +171,10 @@ endforeach()
 # The third-party adapters of tools/subjects (issue 6), each where it is built:
 # exact cases that catch an adapter's layout mistake (not the library's accuracy).
 quatref_add_test(adapters_test LABEL unit SOURCES adapters_test.cpp LIBS quatref::subjects)
+
+# The audit report's renderers (tools/audit/render.hpp) on a synthetic report;
+# and the HTML drawn by headless Chromium (skipped, 77, without chromium).
+quatref_add_test(audit_render_test LABEL unit SOURCES audit_render_test.cpp LIBS quatref_audit_render)
+target_compile_definitions(audit_render_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(audit_render_tool audit_render_tool.cpp)
+target_link_libraries(audit_render_tool PRIVATE quatref_audit_render quatref_warnings)

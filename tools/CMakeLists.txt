@@ -110,3 +110,10 @@ if(benchmark_FOUND)
   target_compile_definitions(quatref_vectors_bench PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(quatref_vectors_bench PRIVATE quatref::subjects benchmark::benchmark quatref_warnings)
 endif()
+
+# The audit report's renderers (tools/audit/render.hpp): Markdown and
+# self-contained HTML with inline SVG plots, from the quatref-audit/1 JSON alone.
+add_library(quatref_audit_render STATIC
+  audit/render_util.cpp audit/render_markdown.cpp audit/render_html.cpp audit/svg_plot.cpp)
+target_include_directories(quatref_audit_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/audit)
+target_link_libraries(quatref_audit_render PUBLIC nlohmann_json::nlohmann_json PRIVATE quatref_warnings)
