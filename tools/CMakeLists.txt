@@ -95,10 +95,17 @@ if(TF2_LINEARMATH_INCLUDE_DIR AND ROS_MACROS_INCLUDE_DIR)
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_TF2)
 endif()
 
-add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp cmd_props.cpp subject_options.cpp)
+# The audit of third-party libraries (tools/audit/README.md).
+add_library(quatref_audit STATIC audit/fingerprint.cpp audit/audit.cpp)
+target_include_directories(quatref_audit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/audit)
+target_link_libraries(quatref_audit PUBLIC quatref::vectors quatref::subjects quatref::properties PRIVATE quatref_warnings)
+
+add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp cmd_props.cpp cmd_audit.cpp
+  subject_options.cpp)
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)
-target_compile_definitions(quatref_cli PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref::properties quatref_warnings)
+target_compile_definitions(quatref_cli PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QUATREF_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref::properties quatref_audit quatref_audit_render
+  quatref_warnings)
 # Installed, `quatref check` needs `--vectors <prefix>/share/quatref/vectors`
 # (its default is this source tree's vectors/).
 install(TARGETS quatref_cli)

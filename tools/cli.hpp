@@ -47,5 +47,6 @@ int cmd_gen(int argc, char** argv);
 int cmd_check(int argc, char** argv);
 int cmd_gate(int argc, char** argv);
 int cmd_props(int argc, char** argv);
+int cmd_audit(int argc, char** argv);
 
 }  // namespace quatref::cli

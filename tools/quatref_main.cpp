@@ -49,7 +49,17 @@ constexpr const char* usage =
     "      derived from the operations' budgets (properties/README.md). Level 1:\n"
     "      100 cases per law, seed 1; level 2: 10000, a fresh seed. A failure\n"
     "      prints the minimal counterexample in hex and the seed to replay it.\n"
-    "      Exit 0: every law held; 1: a law failed; 2: a usage error.\n";
+    "      Exit 0: every law held; 1: a law failed; 2: a usage error.\n"
+    "\n"
+    "  audit (--lib NAME | --exec 'COMMAND' [--convention SPEC] | --all | --list)\n"
+    "        [--out DIR] [--vectors PATH] [--level 1|2] [--timeout S]\n"
+    "      audit third-party libraries (tools/audit/README.md): probe each one's\n"
+    "      conventions, check it on the vectors of the probed convention, run the\n"
+    "      laws, reproduce its recorded findings (tools/audit/findings/), and write\n"
+    "      DIR/audit.json, audit.md and audit.html (default DIR quatref-audit).\n"
+    "      --list names the libraries this build can reach. Exit 0: the report is\n"
+    "      written (library failures are its content); 1: a recorded finding no\n"
+    "      longer reproduces; 2: a usage error or a library that cannot start.\n";
 
 /// The usage text with the built-in subjects of this build (eigen and glm
 /// only where those libraries were found).
@@ -109,6 +119,7 @@ int main(int argc, char** argv) {
         if (cmd == "check") return quatref::cli::cmd_check(argc - 2, argv + 2);
         if (cmd == "gate") return quatref::cli::cmd_gate(argc - 2, argv + 2);
         if (cmd == "props") return quatref::cli::cmd_props(argc - 2, argv + 2);
+        if (cmd == "audit") return quatref::cli::cmd_audit(argc - 2, argv + 2);
         std::fprintf(stderr, "quatref: unknown command '%s'\n%s", cmd.c_str(), usage_text().c_str());
         return 2;
     } catch (const quatref::cli::usage_error& e) {

@@ -216,7 +216,7 @@ std::vector<std::filesystem::path> vector_files(const std::filesystem::path& pat
     return out;
 }
 
-check_report run_check(subject& s, const std::vector<std::filesystem::path>& files) {
+check_report run_check(subject& s, const std::vector<std::filesystem::path>& files, const test_observer& observe) {
     check_report rep;
     rep.subject = s.name();
     rep.version = s.version();
@@ -356,12 +356,14 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                         }
                     }
                 }
+                const bool measured =
+                    res != result::invalid && cr.st == call_result::status::ok && cr.outputs.size() == op->outputs.size();
                 for (cell* c : targets) {
                     ++c->run;
                     ok ? ++c->passed : ++c->failed;
-                    if (res != result::invalid && cr.st == call_result::status::ok && cr.outputs.size() == op->outputs.size())
-                        record(*c, err, component_count(cr.outputs), rounded_right, id, inputs_text);
+                    if (measured) record(*c, err, component_count(cr.outputs), rounded_right, id, inputs_text);
                 }
+                if (observe) observe({op, key, id, &inputs, &flags, &cr, measured, err, ok});
                 if (!ok)
                     rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text});
             }

@@ -5,6 +5,7 @@
 #include "subject.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -56,13 +57,27 @@ struct check_report {
     long run() const;
 };
 
+/// One test as the checker saw it (for tools that want more than the
+/// statistics, e.g. the audit's error-against-angle plots).
+struct test_observation {
+    const operation_info* op = nullptr;
+    std::string key, id;                 ///< key as in check_report::cells
+    const values* inputs = nullptr;      ///< canonical order
+    const std::vector<std::string>* flags = nullptr;
+    const call_result* answer = nullptr; ///< what the subject said
+    bool measured = false;               ///< an answer to a valid/acceptable test, measured
+    double error = 0;                    ///< when measured, in the metric's unit
+    bool passed = false;
+};
+using test_observer = std::function<void(const test_observation&)>;
+
 /// Every *.json file in the folder `path` but schema.json (or the file `path` itself), sorted.
 std::vector<std::filesystem::path> vector_files(const std::filesystem::path& path);
 
 /// Checks subject `s` against the files. Throws vector_file_error for a
 /// malformed file (nothing is half-reported: the report is returned only
 /// when every file was read).
-check_report run_check(subject& s, const std::vector<std::filesystem::path>& files);
+check_report run_check(subject& s, const std::vector<std::filesystem::path>& files, const test_observer& observe = {});
 
 /// Machine-readable forms of the report.
 std::string report_json(const check_report& r);

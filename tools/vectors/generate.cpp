@@ -184,6 +184,31 @@ std::optional<std::string> test_line(const test_case& c, const operation_info& o
     return t.dump();
 }
 
+/// The file's opening up to the groups array, left open.
+std::string file_head(const std::string& family, const ojson& prov) {
+    std::string h = "{\n \"format\": \"quatref-vectors\",\n \"format_version\": " + std::to_string(format_version) + ",\n";
+    h += " \"family\": " + ojson(family).dump() + ",\n \"provenance\": " + prov.dump() + ",\n \"notes\": {\n";
+    for (auto it = flag_notes().begin(); it != flag_notes().end(); ++it)
+        h += "  " + ojson(it->first).dump() + ": " + ojson(it->second).dump() + (std::next(it) != flag_notes().end() ? ",\n" : "\n");
+    return h + " },\n \"ambiguities\": " + ojson(ambiguity_notes()).dump() + ",\n \"groups\": [\n";
+}
+
+/// A group's header object, reopened to take its tests array (left open).
+std::string group_head(const operation_info& op, const convention_spec& conv) {
+    const budget_info b = budget_for(op);
+    ojson head;
+    head["operation"] = op.name;
+    head["convention"] = {{"product", conv.product}, {"storage", conv.storage}, {"sense", conv.sense}};
+    head["equations"] = op.equations;
+    head["metric"] = name_of(op.m);
+    head["unit"] = op.m == metric::ulp ? "ulp" : "u = 2^-53";
+    head["budget"] = b.budget;
+    head["budget_derivation"] = "vectors/README.md#" + b.anchor;
+    std::string h = head.dump();
+    h.pop_back();  // reopen the object to append the tests
+    return "  " + h + ",\"tests\": [\n";
+}
+
 std::string hex_seed(std::uint64_t seed) {
     std::ostringstream os;
     os << "0x" << std::hex << seed;
@@ -219,12 +244,7 @@ std::vector<family_summary> generate(const gen_options& opt) {
         prov["seed"] = hex_seed(opt.seed);
         prov["level"] = opt.level;
         if (opt.shard_count > 1) prov["shard"] = std::to_string(opt.shard_index) + "/" + std::to_string(opt.shard_count);
-        f << "{\n \"format\": \"quatref-vectors\",\n \"format_version\": " << std::to_string(format_version) << ",\n";
-        f << " \"family\": " << ojson(fam).dump() << ",\n \"provenance\": " << prov.dump() << ",\n \"notes\": {\n";
-        for (auto it = flag_notes().begin(); it != flag_notes().end(); ++it)
-            f << "  " << ojson(it->first).dump() << ": " << ojson(it->second).dump()
-              << (std::next(it) != flag_notes().end() ? ",\n" : "\n");
-        f << " },\n \"ambiguities\": " << ojson(ambiguity_notes()).dump() << ",\n \"groups\": [\n";
+        f << file_head(fam, prov);
 
         bool first_group = true;
         for (const auto& op : operations()) {
@@ -232,18 +252,7 @@ std::vector<family_summary> generate(const gen_options& opt) {
             for (const auto& [conv, n] : conventions_of(op, per_op)) {
                 const std::uint64_t seed = opt.seed ^ fnv1a64(op.name + "|" + conv.str());
                 const std::vector<test_case> cases = build_cases(op, conv, seed, n, true);
-                const budget_info b = budget_for(op);
-                ojson head;
-                head["operation"] = op.name;
-                head["convention"] = {{"product", conv.product}, {"storage", conv.storage}, {"sense", conv.sense}};
-                head["equations"] = op.equations;
-                head["metric"] = name_of(op.m);
-                head["unit"] = op.m == metric::ulp ? "ulp" : "u = 2^-53";
-                head["budget"] = b.budget;
-                head["budget_derivation"] = "vectors/README.md#" + b.anchor;
-                std::string h = head.dump();
-                h.pop_back();  // reopen the object to append the tests
-                f << (first_group ? "" : ",\n") << "  " << h << ",\"tests\": [\n";
+                f << (first_group ? "" : ",\n") << group_head(op, conv);
                 first_group = false;
                 std::set<std::string> ids;
                 bool first_test = true;
@@ -280,6 +289,55 @@ std::vector<family_summary> generate(const gen_options& opt) {
     }
     if (opt.progress) opt.progress(done, done);
     return out;
+}
+
+std::vector<std::string> write_case_file(const std::filesystem::path& file, const std::string& family,
+                                         const std::vector<test_case>& cases, const std::string& provenance_note) {
+    // Groups in first-seen order of (operation, convention).
+    std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const std::string key = cases[i].op + "|" + cases[i].conv.str();
+        auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key; });
+        if (it == groups.end()) groups.push_back({key, {i}});
+        else it->second.push_back(i);
+    }
+    std::vector<std::string> ids(cases.size());
+    streamed_file f(file);
+    ojson prov;
+    prov["generator"] = std::string("quatref gen ") + generator_version;
+    prov["backends"] = provenance_backends();
+    prov["certified_digits"] = certify_digits;
+    prov["exact_digits"] = exact_digits;
+    prov["note"] = provenance_note;
+    f << file_head(family, prov);
+    long tests = 0, left_out = 0;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        const test_case& first = cases[groups[g].second.front()];
+        const operation_info& op = operation(first.op);
+        f << (g == 0 ? "" : ",\n") << group_head(op, first.conv);
+        std::set<std::string> seen;
+        bool first_test = true;
+        for (const std::size_t i : groups[g].second) {
+            const evaluation ev = evaluate(cases[i]);
+            const std::string id = test_id(canonical_content(cases[i], op));
+            std::optional<std::string> line;
+            if (ev.certified) line = test_line(cases[i], op, ev);
+            if (!line) {
+                ++left_out;
+                continue;
+            }
+            ids[i] = id;
+            if (!seen.insert(id).second) continue;  // the same inputs twice: one test
+            f << (first_test ? "" : ",\n") << "   " << *line;
+            first_test = false;
+            ++tests;
+        }
+        f << (first_test ? "" : "\n") << "  ]}";
+    }
+    f << "\n ],\n \"number_of_tests\": " << std::to_string(tests) << ",\n \"uncertified_cases_left_out\": "
+      << std::to_string(left_out) << ",\n \"uncertified_reasons\": {}\n}\n";
+    f.commit();
+    return ids;
 }
 
 }  // namespace quatref::vec

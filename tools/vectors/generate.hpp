@@ -36,6 +36,15 @@ struct family_summary {
 /// Writes <out_dir>/<family>.json for each family, atomically.
 std::vector<family_summary> generate(const gen_options& opt);
 
+/// Writes one vector file of the given cases (any operations and conventions:
+/// one group per operation and convention, in first-seen order), each
+/// evaluated and certified as by `generate`, atomically. Returns each case's
+/// test id, "" for a case left out (not certified, or too ill-conditioned).
+/// For the audit's findings: a minimal input becomes a test the checker runs.
+struct test_case;
+std::vector<std::string> write_case_file(const std::filesystem::path& file, const std::string& family,
+                                         const std::vector<test_case>& cases, const std::string& provenance_note);
+
 /// The families, in catalogue order.
 std::vector<std::string> families();
 

@@ -1,0 +1,412 @@
+// The audit of one library (audit.hpp).
+#include "audit.hpp"
+
+#include <catalogue.hpp>
+#include <cases.hpp>
+#include <check.hpp>
+#include <exec_subject.hpp>
+#include <generate.hpp>
+#include <numbers.hpp>
+#include <quatref/properties/suite.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace quatref::audit {
+
+namespace {
+
+/// A subject seen under another convention (the probed one): the checker and
+/// the laws pick their vectors and conventions from convention().
+class convention_override final : public vec::subject {
+public:
+    convention_override(vec::subject& s, vec::convention_spec c) : s_(s), c_(std::move(c)) {}
+    std::string name() const override { return s_.name(); }
+    std::string version() const override { return s_.version(); }
+    vec::convention_spec convention() const override { return c_; }
+    vec::call_result call(const std::string& op, const vec::values& in) override { return s_.call(op, in); }
+
+private:
+    vec::subject& s_;
+    vec::convention_spec c_;
+};
+
+json error_value(double e) {
+    if (std::isnan(e)) return "nan";
+    if (std::isinf(e)) return "inf";
+    return e;
+}
+json convention_json(const vec::convention_spec& c) {
+    return {{"product", c.product}, {"sense", c.sense}, {"storage", c.storage}};
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// The rotation angle in [0, pi] of an input, and pi minus it computed
+/// directly (near pi, pi - angle in double would lose everything below ulp(pi)).
+struct angle_pair {
+    double angle, pi_minus;
+};
+angle_pair quat_angle(const std::vector<double>& q) {
+    const double v = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]), w = std::fabs(q[0]);
+    return {2 * std::atan2(v, w), 2 * std::atan2(w, v)};
+}
+angle_pair folded(double a) {  // any angle folded to the rotation angle in [0, pi]
+    a = std::fmod(std::fabs(a), 2 * kPi);
+    if (a > kPi) a = 2 * kPi - a;
+    return {a, kPi - a};
+}
+/// The input's rotation angle, for the error-against-angle plots; false when
+/// the operation's input is not a rotation.
+bool input_angle(const vec::operation_info& op, const vec::values& in, angle_pair& out) {
+    const std::string& n = op.name;
+    for (const auto& x : in)
+        for (double d : x)
+            if (!std::isfinite(d)) return false;
+    if (n == "rotate" || n == "to_matrix" || n == "to_axis_angle" || n == "to_rotation_vector" || n == "log" ||
+        n == "normalize" || n == "derivative") {
+        if (in[0][0] == 0 && in[0][1] == 0 && in[0][2] == 0 && in[0][3] == 0) return false;
+        out = quat_angle(in[0]);
+        return true;
+    }
+    if (n == "slerp" || n == "angle_between" || n == "error_quaternion") {
+        const auto &a = in[0], &b = in[1];  // the angle of a* b (the rotation between them)
+        const std::vector<double> d = {a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3],
+                                       a[0] * b[1] - a[1] * b[0] - (a[2] * b[3] - a[3] * b[2]),
+                                       a[0] * b[2] - a[2] * b[0] - (a[3] * b[1] - a[1] * b[3]),
+                                       a[0] * b[3] - a[3] * b[0] - (a[1] * b[2] - a[2] * b[1])};
+        if (d[0] == 0 && d[1] == 0 && d[2] == 0 && d[3] == 0) return false;
+        out = quat_angle(d);
+        return true;
+    }
+    if (n == "from_matrix") {
+        const auto& m = in[0];
+        const double sx = m[7] - m[5], sy = m[2] - m[6], sz = m[3] - m[1];
+        const double s = std::sqrt(sx * sx + sy * sy + sz * sz), c = m[0] + m[4] + m[8] - 1;
+        out = {std::atan2(s, c), std::atan2(s, -c)};
+        return true;
+    }
+    if (n == "from_axis_angle") return out = folded(in[1][0]), true;
+    if (n == "from_rotation_vector") return out = folded(std::sqrt(in[0][0] * in[0][0] + in[0][1] * in[0][1] + in[0][2] * in[0][2])), true;
+    if (n == "propagate") {
+        const double w = std::sqrt(in[1][0] * in[1][0] + in[1][1] * in[1][1] + in[1][2] * in[1][2]);
+        return out = folded(w * in[2][0]), true;
+    }
+    return false;
+}
+
+json histogram(const std::vector<double>& errors) {
+    const std::vector<double> edges = {0, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, 128, 1024, 1048576};
+    std::vector<long> counts(edges.size(), 0);
+    for (double e : errors) {
+        std::size_t i = edges.size() - 1;
+        if (!std::isnan(e))
+            while (i > 0 && e < edges[i]) --i;
+        ++counts[i];
+    }
+    return {{"edges", edges}, {"counts", counts}};
+}
+
+struct sample {
+    double angle, pi_minus, error;
+    std::string id;
+};
+
+std::string hex_list(const std::vector<double>& v) {
+    std::string s;
+    for (double x : v) s += (s.empty() ? "" : " ") + vec::format_hex(x);
+    return s;
+}
+std::string hex_values(const vec::values& vs) {
+    std::string s;
+    for (const auto& v : vs) s += (s.empty() ? "" : " | ") + hex_list(v);
+    return s;
+}
+
+bool command_succeeds(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()) == 0; }
+
+const std::set<std::string> kOwnSubjects = {"reference-double", "naive", "fast", "fast-accurate", "fast-batch"};
+
+}  // namespace
+
+std::vector<library> known_libraries(const std::filesystem::path& src) {
+    std::vector<library> out;
+    for (const auto& n : vec::builtin_subject_names()) {
+        if (kOwnSubjects.count(n)) continue;
+        out.push_back({n, "in-process", "", vec::make_builtin_subject(n)->convention(), ""});
+    }
+    const vec::convention_spec wire_last{"hamilton", "scalar_last", "active"};
+    const std::string py = "/usr/bin/python3", js = (src / "tools" / "adapters" / "js").string();
+    library scipy{"scipy", "protocol", py + " " + (src / "tools" / "adapters" / "scipy_adapter.py").string(), wire_last, ""};
+    if (!command_succeeds(py + " -c 'import scipy.spatial.transform'")) scipy.unavailable = py + " cannot import scipy (python3-scipy)";
+    out.push_back(scipy);
+    std::string js_missing;
+    if (!command_succeeds("command -v node")) js_missing = "no node (nodejs)";
+    else if (!std::filesystem::exists(js + "/node_modules/three") || !std::filesystem::exists(js + "/node_modules/gl-matrix"))
+        js_missing = js + "/node_modules missing (tools/adapters/js/setup)";
+    out.push_back({"threejs", "protocol", "node " + js + "/threejs_adapter.mjs", wire_last, js_missing});
+    out.push_back({"glmatrix-float32", "protocol", "node " + js + "/glmatrix_adapter.mjs --array-type float32", wire_last, js_missing});
+    out.push_back({"glmatrix-array", "protocol", "node " + js + "/glmatrix_adapter.mjs --array-type array", wire_last, js_missing});
+    return out;
+}
+
+std::vector<finding_check> reproduce_findings(vec::subject& s, const vec::convention_spec& c, const std::string& lib,
+                                              const audit_options& o, json* findings_out) {
+    const auto path = o.findings_dir / (lib + ".json");
+    std::vector<finding_check> out;
+    if (!std::filesystem::exists(path)) return out;
+    std::ifstream in(path);
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
+    }
+    const auto bad = [&](const std::string& id, const std::string& why) {
+        throw std::runtime_error(path.string() + (id.empty() ? "" : ": finding " + id) + ": " + why);
+    };
+    if (!doc.is_object() || doc.value("format", "") != "quatref-findings/1") bad("", "\"format\" must be \"quatref-findings/1\"");
+    if (!doc.contains("findings") || !doc["findings"].is_array()) bad("", "\"findings\" must be an array");
+    std::vector<vec::test_case> cases;
+    std::vector<const nlohmann::json*> items;
+    std::set<std::string> ids;
+    for (const auto& f : doc["findings"]) {
+        const std::string id = f.value("id", "");
+        if (id.empty() || !ids.insert(id).second) bad(id, "missing or duplicate \"id\"");
+        const std::string cls = f.value("class", "");
+        if (cls != "defect" && cls != "convention" && cls != "limitation") bad(id, "\"class\" must be defect, convention or limitation");
+        vec::test_case tc;
+        tc.op = f.value("operation", "");
+        const vec::operation_info* op = nullptr;
+        try {
+            op = &vec::operation(tc.op);
+        } catch (const std::invalid_argument& e) {
+            bad(id, e.what());
+        }
+        tc.conv = c;  // inputs canonical; the file stores them in c's order, as the checker expects
+        if (!f.contains("input") || !f["input"].is_array() || f["input"].size() != op->inputs.size())
+            bad(id, "\"input\" must be an array of " + std::to_string(op->inputs.size()) + " arrays of hex floats");
+        for (std::size_t i = 0; i < op->inputs.size(); ++i) {
+            std::vector<double> v;
+            for (const auto& x : f["input"][i]) {
+                if (!x.is_string()) bad(id, "inputs must be hex-float strings");
+                try {
+                    v.push_back(vec::parse_hex(x.get<std::string>()));
+                } catch (const std::invalid_argument& e) {
+                    bad(id, e.what());
+                }
+            }
+            const std::size_t want = op->inputs[i].second == vec::kind::quat ? 4 : op->inputs[i].second == vec::kind::vec3 ? 3
+                                     : op->inputs[i].second == vec::kind::mat3 ? 9 : 1;
+            if (v.size() != want) bad(id, "input " + op->inputs[i].first + " needs " + std::to_string(want) + " numbers");
+            tc.inputs.push_back(v);
+        }
+        tc.comment = "finding " + id;
+        tc.ambiguity = f.value("ambiguity", "");
+        cases.push_back(tc);
+        items.push_back(&f);
+    }
+    std::filesystem::create_directories(o.work_dir);
+    const auto file = o.work_dir / ("findings-" + lib + ".json");
+    const std::vector<std::string> test_ids = vec::write_case_file(file, "findings", cases, "the findings of " + path.string());
+
+    // Run them, remembering each test's observation.
+    struct seen_test {
+        bool passed = false, measured = false;
+        double error = 0;
+        std::string answer;
+    };
+    std::map<std::string, seen_test> seen;
+    convention_override cs(s, c);
+    const vec::check_report rep = vec::run_check(cs, {file}, [&](const vec::test_observation& t) {
+        seen_test st;
+        st.passed = t.passed;
+        st.measured = t.measured;
+        st.error = t.error;
+        const auto& a = *t.answer;
+        st.answer = a.st == vec::call_result::status::ok ? hex_values(a.outputs)
+                    : a.st == vec::call_result::status::error ? "refused: " + a.message
+                    : a.st == vec::call_result::status::broken ? "broken: " + a.message : "unsupported";
+        seen[t.id] = st;
+    });
+    // The expected answers, from the file just written.
+    std::map<std::string, std::string> expected;
+    {
+        std::ifstream vf(file);
+        const auto vd = nlohmann::json::parse(vf);
+        for (const auto& g : vd["groups"])
+            for (const auto& t : g["tests"]) {
+                std::string e;
+                if (t["result"] == "invalid") e = "invalid: " + t.value("reason", "");
+                else {
+                    const auto& ex = t["result"] == "valid" ? t["expected"] : t["alternatives"][0]["expected"];
+                    for (const auto& [k, v] : ex.items()) {
+                        std::string part;
+                        for (const auto& x : v) part += (part.empty() ? "" : " ") + x.get<std::string>();
+                        e += (e.empty() ? "" : " | ") + part;
+                    }
+                }
+                expected[t["id"].get<std::string>()] = e;
+            }
+    }
+    if (findings_out) *findings_out = json::array();
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const nlohmann::json& f = *items[i];
+        finding_check fc;
+        fc.id = f["id"].get<std::string>();
+        const std::string& tid = test_ids[i];
+        const auto it = seen.find(tid);
+        const std::string unit = vec::operation(cases[i].op).m == vec::metric::ulp ? "ulp" : "u";
+        if (tid.empty()) fc.error = "the reference could not certify this input";
+        else if (it == seen.end()) fc.error = "not run (the library lacks " + cases[i].op + ")";
+        else {
+            fc.observed = it->second.answer;
+            fc.expected = expected[tid];
+            if (it->second.measured) {
+                char b[64];
+                std::snprintf(b, sizeof b, "%.3g %s", it->second.error, unit.c_str());
+                fc.error = b;
+            } else {
+                fc.error = it->second.passed ? "refused, as required" : fc.expected.rfind("invalid", 0) == 0 ? "accepted an input it must refuse" : "refused a valid input";
+            }
+            // A finding claims a failure of the vectors' standard ("fails", the
+            // default) or, for a documented convention, that the library holds
+            // to it ("holds").
+            const bool wants_failure = f.value("expect", "fails") == "fails";
+            fc.confirmed = wants_failure ? !it->second.passed : it->second.passed;
+        }
+        if (findings_out) {
+            json j;
+            j["id"] = fc.id;
+            j["class"] = f["class"];
+            j["operation"] = cases[i].op;
+            j["summary"] = f.value("summary", "");
+            j["input"] = hex_values(cases[i].inputs);
+            j["expected"] = fc.expected;
+            j["observed"] = fc.observed;
+            j["error"] = fc.error;
+            j["source"] = f.value("source", "");
+            j["upstream"] = f.contains("upstream") && f["upstream"].is_string() ? json(f["upstream"]) : json(nullptr);
+            j["confirmed"] = fc.confirmed;
+            findings_out->push_back(j);
+        }
+        out.push_back(fc);
+    }
+    (void)rep;
+    return out;
+}
+
+json audit_library(const library& lib, const audit_options& o) {
+    std::unique_ptr<vec::subject> canonical, raw;
+    if (lib.kind == "protocol") {
+        vec::exec_options eo;
+        eo.command = lib.command;
+        eo.timeout_seconds = o.timeout;
+        eo.convention = {"hamilton", "scalar_first", "active"};  // unreordered: the raw wire
+        raw = vec::make_exec_subject(eo);
+        const trait st = probe_storage(*raw);
+        eo.convention = lib.declared;
+        if (st.value == "scalar_first" || st.value == "scalar_last") eo.convention.storage = st.value;
+        canonical = vec::make_exec_subject(eo);
+    } else {
+        canonical = vec::make_builtin_subject(lib.name);
+    }
+    const fingerprint fp = probe(*canonical, raw.get(), lib.declared);
+    convention_override s(*canonical, fp.convention);
+
+    json j;
+    j["name"] = lib.name;
+    j["version"] = canonical->version();
+    j["kind"] = lib.kind;
+    j["command"] = lib.kind == "protocol" ? json(lib.command) : json(nullptr);
+    j["declared"] = convention_json(lib.declared);
+    json traits = json::array();
+    for (const auto& t : fp.traits) traits.push_back({{"trait", t.name}, {"value", t.value}, {"evidence", t.evidence}});
+    j["fingerprint"] = {{"traits", traits}, {"convention", convention_json(fp.convention)}, {"consistent", fp.consistent},
+                        {"problems", fp.problems}};
+
+    // The vectors of the probed convention, with every test's error and angle.
+    std::map<std::string, std::vector<sample>> samples;
+    const vec::check_report rep = vec::run_check(s, vec::vector_files(o.vectors), [&](const vec::test_observation& t) {
+        angle_pair a;
+        if (t.measured && input_angle(*t.op, *t.inputs, a)) samples[t.op->name].push_back({a.angle, a.pi_minus, t.error, t.id});
+    });
+    json ops = json::array();
+    for (const auto& op : vec::operations()) {
+        const vec::cell* all = nullptr;
+        for (const auto& [key, flags] : rep.cells)
+            if (key.rfind(op.name + " [", 0) == 0) all = &flags.at("*");
+        if (!all || all->run == 0) {
+            ops.push_back({{"operation", op.name}, {"available", false}});
+            continue;
+        }
+        json oj;
+        oj["operation"] = op.name;
+        oj["available"] = true;
+        oj["unit"] = all->unit;
+        oj["budget"] = all->budget;
+        oj["run"] = all->run;
+        oj["passed"] = all->passed;
+        oj["failed"] = all->failed;
+        const bool any = !all->errors.empty();
+        oj["worst"] = any ? error_value(all->worst) : json(nullptr);
+        oj["worst_id"] = any ? json(all->worst_id) : json(nullptr);
+        oj["worst_inputs"] = any ? json(all->worst_inputs) : json(nullptr);
+        oj["median"] = any ? error_value(all->median()) : json(nullptr);
+        oj["p99"] = any ? error_value(all->p99()) : json(nullptr);
+        oj["correctly_rounded_share"] = all->components ? json(all->correctly_rounded_share()) : json(nullptr);
+        json flags = json::array();
+        for (const auto& [key, fl] : rep.cells)
+            if (key.rfind(op.name + " [", 0) == 0)
+                for (const auto& [flag, c] : fl)
+                    if (flag != "*")
+                        flags.push_back({{"flag", flag}, {"run", c.run}, {"failed", c.failed},
+                                         {"worst", c.errors.empty() ? json(nullptr) : error_value(c.worst)}});
+        oj["flags"] = flags;
+        json sj = json::array();
+        for (const auto& x : samples[op.name])
+            sj.push_back({{"angle", x.angle}, {"pi_minus_angle", x.pi_minus}, {"error", error_value(x.error)}, {"id", x.id}});
+        oj["samples"] = sj;
+        oj["histogram"] = histogram(all->errors);
+        ops.push_back(oj);
+    }
+    j["operations"] = ops;
+
+    // The laws, in the probed convention.
+    prop::run_options po;
+    po.level = o.props_level;
+    po.seed = 1;
+    const auto laws = prop::run_on_subject(s, po);
+    json lj = json::array();
+    long passed = 0, failed = 0, skipped = 0;
+    for (const auto& l : laws) {
+        const char* st = l.st == prop::law_result::status::passed ? "passed" : l.st == prop::law_result::status::failed ? "failed" : "skipped";
+        (l.st == prop::law_result::status::passed ? passed : l.st == prop::law_result::status::failed ? failed : skipped)++;
+        lj.push_back({{"law", l.name}, {"status", st}, {"message", l.st == prop::law_result::status::passed ? "" : l.message}});
+    }
+    j["properties"] = {{"passed", passed}, {"failed", failed}, {"skipped", skipped}, {"laws", lj}};
+
+    json findings;
+    reproduce_findings(s, fp.convention, lib.name, o, &findings);
+    j["findings"] = findings.is_null() ? json::array() : findings;
+    return j;
+}
+
+json summary_rows(const json& libraries) {
+    json rows = json::array();
+    for (const auto& lib : libraries)
+        for (const auto& op : lib["operations"]) {
+            if (!op.value("available", false)) continue;
+            rows.push_back({{"library", lib["name"]}, {"operation", op["operation"]}, {"unit", op["unit"]},
+                            {"budget", op["budget"]}, {"worst", op["worst"]}, {"within_budget", op["failed"] == 0},
+                            {"failed", op["failed"]}, {"run", op["run"]}, {"bound", "observed"}});
+        }
+    return rows;
+}
+
+}  // namespace quatref::audit

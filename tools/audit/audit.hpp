@@ -1,0 +1,60 @@
+// quatref audit — one library, audited: its conventions probed
+// (fingerprint.hpp), the vectors of that convention checked, the laws run,
+// its known findings reproduced, all gathered into the JSON report of
+// REPORT-FORMAT.md.
+#pragma once
+
+#include "fingerprint.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace quatref::audit {
+
+using json = nlohmann::ordered_json;
+
+/// A library the audit knows how to reach.
+struct library {
+    std::string name;              ///< "eigen", "scipy", ...
+    std::string kind;              ///< "in-process" (a built-in subject) or "protocol"
+    std::string command;           ///< protocol: the command line
+    vec::convention_spec declared; ///< what its adapter declares (compared with the probe)
+    std::string unavailable;       ///< non-empty: why it cannot run here
+};
+
+/// The third-party libraries: every in-process subject built into this tool
+/// (not quatref's own) and the protocol adapters of tools/adapters/ under
+/// `source_dir`, each with `unavailable` set when its runtime is missing.
+std::vector<library> known_libraries(const std::filesystem::path& source_dir);
+
+struct audit_options {
+    std::filesystem::path vectors;       ///< vector files (folder or file)
+    std::filesystem::path findings_dir;  ///< tools/audit/findings
+    std::filesystem::path work_dir;      ///< scratch (the findings' vector files)
+    int props_level = 1;
+    double timeout = 10;
+};
+
+/// The report's LIBRARY object. Throws std::runtime_error when the library
+/// cannot be started, vec::vector_file_error for a malformed vector file.
+json audit_library(const library& lib, const audit_options& o);
+
+/// The report's summary rows for the given LIBRARY objects.
+json summary_rows(const json& libraries);
+
+/// A finding of tools/audit/findings/<library>.json, reproduced: the test it
+/// becomes, and what the library answered.
+struct finding_check {
+    std::string id;
+    bool confirmed = false;
+    std::string observed, expected, error;
+};
+/// Reproduces every finding of `lib` (none when it has no findings file) on
+/// `s`, in convention `c`. Throws std::runtime_error for a malformed file.
+std::vector<finding_check> reproduce_findings(vec::subject& s, const vec::convention_spec& c, const std::string& lib,
+                                              const audit_options& o, json* findings_out = nullptr);
+
+}  // namespace quatref::audit

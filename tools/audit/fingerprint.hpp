@@ -1,0 +1,41 @@
+// quatref audit — a library's conventions found by probing (never from its
+// documentation): a handful of exact questions whose answers differ between
+// conventions, asked through the same subject interface the checker uses.
+#pragma once
+
+#include <subject.hpp>
+
+#include <string>
+#include <vector>
+
+namespace quatref::audit {
+
+struct trait {
+    std::string name;      ///< storage, product, rotation, matrix_layout, axis_angle_range, canonical_sign, non_unit
+    std::string value;     ///< e.g. "hamilton"; "n/a" when the library lacks every operation that shows it
+    std::string evidence;  ///< the question and the answer, in words and numbers
+};
+
+struct fingerprint {
+    std::vector<trait> traits;
+    /// What the audit checks the library against: the probed product, sense
+    /// and storage (the declared one where a trait is n/a: no vector of that
+    /// trait applies to the library then).
+    vec::convention_spec convention;
+    bool consistent = true;
+    std::vector<std::string> problems;  ///< when not consistent: why, one line each
+};
+
+/// Probes a subject. `canonical` answers in the canonical order (w, x, y, z)
+/// under its declared storage; `raw`, when not null, is the same library with
+/// quaternions passed on unreordered (a protocol subject declared
+/// scalar_first), which is what storage order is probed on. For an in-process
+/// subject (raw null) the adapter does the reordering, and the probe checks
+/// that its canonical identity is the identity.
+fingerprint probe(vec::subject& canonical, vec::subject* raw, const vec::convention_spec& declared);
+
+/// The storage order alone, probed on a raw subject: "scalar_first",
+/// "scalar_last" or "unknown" (with the evidence).
+trait probe_storage(vec::subject& raw);
+
+}  // namespace quatref::audit

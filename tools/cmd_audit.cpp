@@ -1,0 +1,174 @@
+// `quatref audit`: third-party libraries probed, checked and reported
+// (tools/audit/README.md, tools/audit/REPORT-FORMAT.md).
+#include "cli.hpp"
+
+#include "audit/audit.hpp"
+#if __has_include("audit/render.hpp")
+#include "audit/render.hpp"
+#define QUATREF_AUDIT_RENDER 1
+#endif
+
+#include <check.hpp>
+#include <exec_subject.hpp>
+#include <numbers.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <string>
+
+namespace quatref::cli {
+
+namespace {
+
+std::string utc_date() {
+    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[16];
+    std::strftime(b, sizeof b, "%Y-%m-%d", &tm);
+    return b;
+}
+
+}  // namespace
+
+int cmd_audit(int argc, char** argv) {
+    std::string lib_name, exec, convention, out = "quatref-audit";
+    bool all = false, list = false;
+    audit::audit_options o;
+    o.vectors = default_vectors_dir();
+    o.findings_dir = std::filesystem::path(QUATREF_SOURCE_DIR) / "tools" / "audit" / "findings";
+    for (int i = 0; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--lib") lib_name = option_value(argc, argv, i);
+        else if (a == "--exec") exec = option_value(argc, argv, i);
+        else if (a == "--convention") convention = option_value(argc, argv, i);
+        else if (a == "--all") all = true;
+        else if (a == "--list") list = true;
+        else if (a == "--out") out = option_value(argc, argv, i);
+        else if (a == "--vectors") o.vectors = option_value(argc, argv, i);
+        else if (a == "--findings") o.findings_dir = option_value(argc, argv, i);
+        else if (a == "--level") {
+            const long l = parse_long(a, option_value(argc, argv, i));
+            if (l != 1 && l != 2) throw usage_error("--level must be 1 or 2");
+            o.props_level = static_cast<int>(l);
+        } else if (a == "--timeout") {
+            o.timeout = static_cast<double>(parse_long(a, option_value(argc, argv, i)));
+            if (o.timeout <= 0) throw usage_error("--timeout must be positive (seconds)");
+        } else throw usage_error("unknown option " + a);
+    }
+    const auto known = audit::known_libraries(QUATREF_SOURCE_DIR);
+    if (list) {
+        for (const auto& l : known)
+            std::printf("%-18s %-11s %s\n", l.name.c_str(), l.kind.c_str(), l.unavailable.empty() ? "available" : ("unavailable: " + l.unavailable).c_str());
+        return 0;
+    }
+    if ((all ? 1 : 0) + (lib_name.empty() ? 0 : 1) + (exec.empty() ? 0 : 1) != 1)
+        throw usage_error("audit needs exactly one of --lib NAME, --exec 'COMMAND' or --all (quatref audit --list)");
+    if (!convention.empty() && exec.empty()) throw usage_error("--convention is for --exec");
+
+    std::vector<audit::library> todo;
+    if (all) {
+        for (const auto& l : known)
+            if (l.unavailable.empty()) todo.push_back(l);
+            else std::fprintf(stderr, "quatref audit: skipping %s: %s\n", l.name.c_str(), l.unavailable.c_str());
+    } else if (!lib_name.empty()) {
+        bool found = false;
+        for (const auto& l : known)
+            if (l.name == lib_name) {
+                if (!l.unavailable.empty()) {
+                    std::fprintf(stderr, "quatref audit: %s is not available here: %s\n", l.name.c_str(), l.unavailable.c_str());
+                    return 2;
+                }
+                todo.push_back(l), found = true;
+            }
+        if (!found) throw usage_error("unknown library '" + lib_name + "' (quatref audit --list)");
+    } else {
+        audit::library l;
+        l.kind = "protocol";
+        l.command = exec;
+        try {
+            l.declared = vec::parse_convention(convention);
+        } catch (const std::invalid_argument& e) {
+            throw usage_error(e.what());
+        }
+        try {
+            vec::exec_options eo;
+            eo.command = exec;
+            eo.convention = l.declared;
+            eo.timeout_seconds = o.timeout;
+            l.name = vec::make_exec_subject(eo)->name();
+        } catch (const std::runtime_error& e) {
+            std::fprintf(stderr, "quatref audit: %s\n", e.what());
+            return 2;
+        }
+        todo.push_back(l);
+    }
+
+    const std::filesystem::path dir = out;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+        std::fprintf(stderr, "quatref audit: %s: cannot create the folder: %s\n", dir.c_str(), ec.message().c_str());
+        return 2;
+    }
+    o.work_dir = dir / ".work";
+    audit::json report;
+    report["format"] = "quatref-audit/1";
+    report["generated"] = utc_date();
+    report["quatref_version"] = std::string("quatref ") + QUATREF_VERSION_STRING;
+    report["vectors"] = {{"path", o.vectors.string()}, {"level", 1}, {"format", "quatref-vectors/1"}};
+    audit::json libs = audit::json::array();
+    long unconfirmed = 0;
+    for (const auto& l : todo) {
+        std::fprintf(stderr, "quatref audit: %s ...\n", l.name.c_str());
+        try {
+            libs.push_back(audit::audit_library(l, o));
+        } catch (const vec::vector_file_error& e) {
+            std::fprintf(stderr, "quatref audit: bad vector file: %s\n", e.what());
+            return 2;
+        } catch (const std::runtime_error& e) {
+            std::fprintf(stderr, "quatref audit: %s: %s\n", l.name.c_str(), e.what());
+            return 2;
+        }
+        for (const auto& f : libs.back()["findings"])
+            if (!f["confirmed"].get<bool>()) {
+                ++unconfirmed;
+                std::fprintf(stderr, "quatref audit: %s: finding %s no longer reproduces (%s)\n", l.name.c_str(),
+                             f["id"].get<std::string>().c_str(), f["error"].get<std::string>().c_str());
+            }
+    }
+    report["libraries"] = libs;
+    report["summary"] = audit::summary_rows(libs);
+    std::filesystem::remove_all(o.work_dir, ec);
+    try {
+        vec::write_file_atomically(dir / "audit.json", report.dump(1) + "\n");
+#ifdef QUATREF_AUDIT_RENDER
+        const nlohmann::json plain = nlohmann::json::parse(report.dump());
+        vec::write_file_atomically(dir / "audit.md", audit::render_markdown(plain));
+        vec::write_file_atomically(dir / "audit.html", audit::render_html(plain));
+#endif
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "quatref audit: %s\n", e.what());
+        return 2;
+    }
+    for (const auto& l : libs) {
+        long run = 0, failed = 0, available = 0;
+        for (const auto& op : l["operations"])
+            if (op.value("available", false)) ++available, run += op["run"].get<long>(), failed += op["failed"].get<long>();
+        std::printf("%-18s %-44s convention %s%s: %ld operations, %ld tests, %ld failed; laws %ld passed, %ld failed; %zu findings\n",
+                    l["name"].get<std::string>().c_str(), l["version"].get<std::string>().c_str(),
+                    (l["fingerprint"]["convention"]["product"].get<std::string>() + "/" +
+                     l["fingerprint"]["convention"]["sense"].get<std::string>() + "/" +
+                     l["fingerprint"]["convention"]["storage"].get<std::string>()).c_str(),
+                    l["fingerprint"]["consistent"].get<bool>() ? "" : " (INCONSISTENT)", available, run, failed,
+                    l["properties"]["passed"].get<long>(), l["properties"]["failed"].get<long>(), l["findings"].size());
+    }
+    std::printf("report: %s/audit.json\n", dir.c_str());
+    // The libraries' failures are the report's content, not an error of the
+    // audit; a recorded finding that no longer reproduces is (exit 1).
+    return unconfirmed ? 1 : 0;
+}
+
+}  // namespace quatref::cli
