@@ -178,3 +178,10 @@ quatref_add_test(audit_render_test LABEL unit SOURCES audit_render_test.cpp LIBS
 target_compile_definitions(audit_render_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(audit_render_tool audit_render_tool.cpp)
 target_link_libraries(audit_render_tool PRIVATE quatref_audit_render quatref_warnings)
+
+# The audit (tools/audit/): the convention fingerprint on synthetic libraries
+# with known conventions, and every recorded finding reproduced against the
+# installed library (tools/audit/FINDINGS.md).
+quatref_add_test(audit_fingerprint_test LABEL unit SOURCES audit_fingerprint_test.cpp LIBS quatref_audit)
+quatref_add_test(audit_findings_test LABEL integration SOURCES audit_findings_test.cpp LIBS quatref_audit)
+target_compile_definitions(audit_findings_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

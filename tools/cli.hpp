@@ -7,9 +7,14 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace quatref::vec {
 class subject;
+}
+namespace quatref::audit {
+struct library;
+struct audit_options;
 }
 
 namespace quatref::cli {
@@ -41,6 +46,16 @@ struct subject_options {
 /// beside an installed tool (<prefix>/share/quatref/vectors, found from
 /// /proc/self/exe), else the source tree's vectors/.
 std::string default_vectors_dir();
+
+/// The audits of `quatref audit` (tools/cmd_audit.cpp), for the gate too:
+/// writes out/audit.{json,md,html} and one summary line per library to
+/// stdout. status 2: a library could not start or a file is malformed
+/// (reported on stderr); unconfirmed: recorded findings that did not reproduce.
+struct audit_run {
+    int status = 0;
+    long unconfirmed = 0;
+};
+audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit_options& o, const std::string& out);
 
 int cmd_selftest(int argc, char** argv);
 int cmd_gen(int argc, char** argv);

@@ -3,10 +3,7 @@
 #include "cli.hpp"
 
 #include "audit/audit.hpp"
-#if __has_include("audit/render.hpp")
 #include "audit/render.hpp"
-#define QUATREF_AUDIT_RENDER 1
-#endif
 
 #include <check.hpp>
 #include <exec_subject.hpp>
@@ -32,6 +29,68 @@ std::string utc_date() {
 }
 
 }  // namespace
+
+audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit_options& options, const std::string& out) {
+    const std::filesystem::path dir = out;
+    audit::audit_options o = options;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+        std::fprintf(stderr, "quatref audit: %s: cannot create the folder: %s\n", dir.c_str(), ec.message().c_str());
+        return {2, 0};
+    }
+    o.work_dir = dir / ".work";
+    audit::json report;
+    report["format"] = "quatref-audit/1";
+    report["generated"] = utc_date();
+    report["quatref_version"] = std::string("quatref ") + QUATREF_VERSION_STRING;
+    report["vectors"] = {{"path", o.vectors.string()}, {"level", 1}, {"format", "quatref-vectors/1"}};
+    audit::json libs = audit::json::array();
+    long unconfirmed = 0;
+    for (const auto& l : todo) {
+        std::fprintf(stderr, "quatref audit: %s ...\n", l.name.c_str());
+        try {
+            libs.push_back(audit::audit_library(l, o));
+        } catch (const vec::vector_file_error& e) {
+            std::fprintf(stderr, "quatref audit: bad vector file: %s\n", e.what());
+            return {2, 0};
+        } catch (const std::runtime_error& e) {
+            std::fprintf(stderr, "quatref audit: %s: %s\n", l.name.c_str(), e.what());
+            return {2, 0};
+        }
+        for (const auto& f : libs.back()["findings"])
+            if (!f["confirmed"].get<bool>()) {
+                ++unconfirmed;
+                std::fprintf(stderr, "quatref audit: %s: finding %s no longer reproduces (%s)\n", l.name.c_str(),
+                             f["id"].get<std::string>().c_str(), f["error"].get<std::string>().c_str());
+            }
+    }
+    report["libraries"] = libs;
+    report["summary"] = audit::summary_rows(libs);
+    std::filesystem::remove_all(o.work_dir, ec);
+    try {
+        vec::write_file_atomically(dir / "audit.json", report.dump(1) + "\n");
+        const nlohmann::json plain = nlohmann::json::parse(report.dump());
+        vec::write_file_atomically(dir / "audit.md", audit::render_markdown(plain));
+        vec::write_file_atomically(dir / "audit.html", audit::render_html(plain));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "quatref audit: %s\n", e.what());
+        return {2, 0};
+    }
+    for (const auto& l : libs) {
+        long run = 0, failed = 0, available = 0;
+        for (const auto& op : l["operations"])
+            if (op.value("available", false)) ++available, run += op["run"].get<long>(), failed += op["failed"].get<long>();
+        std::printf("%-18s %-44s convention %s%s: %ld operations, %ld tests, %ld failed; laws %ld passed, %ld failed; %zu findings\n",
+                    l["name"].get<std::string>().c_str(), l["version"].get<std::string>().c_str(),
+                    (l["fingerprint"]["convention"]["product"].get<std::string>() + "/" +
+                     l["fingerprint"]["convention"]["sense"].get<std::string>() + "/" +
+                     l["fingerprint"]["convention"]["storage"].get<std::string>()).c_str(),
+                    l["fingerprint"]["consistent"].get<bool>() ? "" : " (INCONSISTENT)", available, run, failed,
+                    l["properties"]["passed"].get<long>(), l["properties"]["failed"].get<long>(), l["findings"].size());
+    }
+    return {0, unconfirmed};
+}
 
 int cmd_audit(int argc, char** argv) {
     std::string lib_name, exec, convention, out = "quatref-audit";
@@ -106,69 +165,12 @@ int cmd_audit(int argc, char** argv) {
         todo.push_back(l);
     }
 
-    const std::filesystem::path dir = out;
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) {
-        std::fprintf(stderr, "quatref audit: %s: cannot create the folder: %s\n", dir.c_str(), ec.message().c_str());
-        return 2;
-    }
-    o.work_dir = dir / ".work";
-    audit::json report;
-    report["format"] = "quatref-audit/1";
-    report["generated"] = utc_date();
-    report["quatref_version"] = std::string("quatref ") + QUATREF_VERSION_STRING;
-    report["vectors"] = {{"path", o.vectors.string()}, {"level", 1}, {"format", "quatref-vectors/1"}};
-    audit::json libs = audit::json::array();
-    long unconfirmed = 0;
-    for (const auto& l : todo) {
-        std::fprintf(stderr, "quatref audit: %s ...\n", l.name.c_str());
-        try {
-            libs.push_back(audit::audit_library(l, o));
-        } catch (const vec::vector_file_error& e) {
-            std::fprintf(stderr, "quatref audit: bad vector file: %s\n", e.what());
-            return 2;
-        } catch (const std::runtime_error& e) {
-            std::fprintf(stderr, "quatref audit: %s: %s\n", l.name.c_str(), e.what());
-            return 2;
-        }
-        for (const auto& f : libs.back()["findings"])
-            if (!f["confirmed"].get<bool>()) {
-                ++unconfirmed;
-                std::fprintf(stderr, "quatref audit: %s: finding %s no longer reproduces (%s)\n", l.name.c_str(),
-                             f["id"].get<std::string>().c_str(), f["error"].get<std::string>().c_str());
-            }
-    }
-    report["libraries"] = libs;
-    report["summary"] = audit::summary_rows(libs);
-    std::filesystem::remove_all(o.work_dir, ec);
-    try {
-        vec::write_file_atomically(dir / "audit.json", report.dump(1) + "\n");
-#ifdef QUATREF_AUDIT_RENDER
-        const nlohmann::json plain = nlohmann::json::parse(report.dump());
-        vec::write_file_atomically(dir / "audit.md", audit::render_markdown(plain));
-        vec::write_file_atomically(dir / "audit.html", audit::render_html(plain));
-#endif
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "quatref audit: %s\n", e.what());
-        return 2;
-    }
-    for (const auto& l : libs) {
-        long run = 0, failed = 0, available = 0;
-        for (const auto& op : l["operations"])
-            if (op.value("available", false)) ++available, run += op["run"].get<long>(), failed += op["failed"].get<long>();
-        std::printf("%-18s %-44s convention %s%s: %ld operations, %ld tests, %ld failed; laws %ld passed, %ld failed; %zu findings\n",
-                    l["name"].get<std::string>().c_str(), l["version"].get<std::string>().c_str(),
-                    (l["fingerprint"]["convention"]["product"].get<std::string>() + "/" +
-                     l["fingerprint"]["convention"]["sense"].get<std::string>() + "/" +
-                     l["fingerprint"]["convention"]["storage"].get<std::string>()).c_str(),
-                    l["fingerprint"]["consistent"].get<bool>() ? "" : " (INCONSISTENT)", available, run, failed,
-                    l["properties"]["passed"].get<long>(), l["properties"]["failed"].get<long>(), l["findings"].size());
-    }
-    std::printf("report: %s/audit.json\n", dir.c_str());
+    const audit_run r = run_audits(todo, o, out);
+    if (r.status == 2) return 2;
+    std::printf("report: %s/audit.json\n", out.c_str());
     // The libraries' failures are the report's content, not an error of the
     // audit; a recorded finding that no longer reproduces is (exit 1).
-    return unconfirmed ? 1 : 0;
+    return r.unconfirmed ? 1 : 0;
 }
 
 }  // namespace quatref::cli

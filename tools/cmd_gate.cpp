@@ -8,6 +8,8 @@
 // must satisfy every one (fast, fast-accurate, fast-batch, reference-double).
 #include "cli.hpp"
 
+#include "audit/audit.hpp"
+
 #include <check.hpp>
 #include <exec_subject.hpp>
 #include <expectations.hpp>
@@ -44,11 +46,29 @@ std::string failing_flags(const vec::check_report& r) {
 
 }  // namespace
 
+namespace {
+
+/// Where the gate writes its audit report: <build>/audit for a tool in a
+/// build tree (the tool is <build>/tools/quatref), else a folder under the
+/// temporary directory.
+std::filesystem::path default_audit_out() {
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec && std::filesystem::exists(exe.parent_path().parent_path() / "CMakeCache.txt", ec))
+        return exe.parent_path().parent_path() / "audit";
+    return std::filesystem::temp_directory_path() / ("quatref-gate-audit-" + std::to_string(::getpid()));
+}
+
+}  // namespace
+
 int cmd_gate(int argc, char** argv) {
-    std::filesystem::path vectors = default_vectors_dir();
+    std::filesystem::path vectors = default_vectors_dir(), audit_out = default_audit_out();
+    bool audit = true;
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--vectors") vectors = option_value(argc, argv, i);
+        else if (a == "--audit-out") audit_out = option_value(argc, argv, i);
+        else if (a == "--no-audit") audit = false;
         else throw usage_error("unknown option " + a);
     }
     bool ok = true;
@@ -117,6 +137,26 @@ int cmd_gate(int argc, char** argv) {
     {
         auto s = vec::make_builtin_subject("fast-batch");
         law_line("fast-batch", prop::run_on_subject(*s, lo), true);  // laws of operations it lacks skip
+    }
+    // The audit of every third-party library this build reaches: its report is
+    // information (the libraries' failures are its content); the gate holds only
+    // the recorded findings to still reproduce (tools/audit/FINDINGS.md).
+    if (audit) {
+        audit::audit_options ao;
+        ao.vectors = vectors;
+        ao.findings_dir = std::filesystem::path(QUATREF_SOURCE_DIR) / "tools" / "audit" / "findings";
+        std::vector<audit::library> todo;
+        std::string skipped;
+        for (const auto& l : audit::known_libraries(QUATREF_SOURCE_DIR))
+            if (l.unavailable.empty()) todo.push_back(l);
+            else skipped += "  " + l.name + ": " + l.unavailable + "\n";
+        std::printf("\naudit of %zu third-party libraries (quatref audit --all; report in %s)\n", todo.size(), audit_out.c_str());
+        std::fflush(stdout);
+        const audit_run r = run_audits(todo, ao, audit_out.string());
+        if (!skipped.empty()) std::printf("not available here:\n%s", skipped.c_str());
+        const bool good = r.status == 0 && r.unconfirmed == 0;
+        std::printf("audit: %s\n", good ? "every recorded finding reproduced" : r.status ? "FAILED to run" : "UNEXPECTED: recorded findings did not reproduce");
+        ok &= good;
     }
     std::printf("\ngate: %s\n", ok ? "PASSED" : "FAILED");
     return ok ? 0 : 1;

@@ -301,22 +301,29 @@ std::vector<finding_check> reproduce_findings(vec::subject& s, const vec::conven
     return out;
 }
 
-json audit_library(const library& lib, const audit_options& o) {
-    std::unique_ptr<vec::subject> canonical, raw;
+opened_library open_library(const library& lib, double timeout) {
+    opened_library r;
     if (lib.kind == "protocol") {
         vec::exec_options eo;
         eo.command = lib.command;
-        eo.timeout_seconds = o.timeout;
+        eo.timeout_seconds = timeout;
         eo.convention = {"hamilton", "scalar_first", "active"};  // unreordered: the raw wire
-        raw = vec::make_exec_subject(eo);
-        const trait st = probe_storage(*raw);
+        r.raw = vec::make_exec_subject(eo);
+        const trait st = probe_storage(*r.raw);
         eo.convention = lib.declared;
         if (st.value == "scalar_first" || st.value == "scalar_last") eo.convention.storage = st.value;
-        canonical = vec::make_exec_subject(eo);
+        r.canonical = vec::make_exec_subject(eo);
     } else {
-        canonical = vec::make_builtin_subject(lib.name);
+        r.canonical = vec::make_builtin_subject(lib.name);
     }
-    const fingerprint fp = probe(*canonical, raw.get(), lib.declared);
+    r.fp = probe(*r.canonical, r.raw.get(), lib.declared);
+    return r;
+}
+
+json audit_library(const library& lib, const audit_options& o) {
+    const opened_library opened = open_library(lib, o.timeout);
+    const fingerprint& fp = opened.fp;
+    vec::subject* const canonical = opened.canonical.get();
     convention_override s(*canonical, fp.convention);
 
     json j;

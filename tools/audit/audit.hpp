@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,15 @@ struct audit_options {
     int props_level = 1;
     double timeout = 10;
 };
+
+/// A library started and probed: `canonical` is the subject in the probed
+/// storage order, `raw` (protocol only) the unreordered wire it was probed on.
+struct opened_library {
+    std::unique_ptr<vec::subject> canonical, raw;
+    fingerprint fp;
+};
+/// Throws std::runtime_error when a protocol library cannot be started.
+opened_library open_library(const library& lib, double timeout);
 
 /// The report's LIBRARY object. Throws std::runtime_error when the library
 /// cannot be started, vec::vector_file_error for a malformed vector file.
