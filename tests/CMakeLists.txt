@@ -178,6 +178,10 @@ quatref_add_test(audit_render_test LABEL unit SOURCES audit_render_test.cpp LIBS
 target_compile_definitions(audit_render_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(audit_render_tool audit_render_tool.cpp)
 target_link_libraries(audit_render_tool PRIVATE quatref_audit_render quatref_warnings)
+add_test(NAME audit.html_renders_in_chromium
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/audit_html_chromium_test.sh $<TARGET_FILE:audit_render_tool>
+    ${CMAKE_CURRENT_SOURCE_DIR}/data/audit/sample_report.json)
+set_tests_properties(audit.html_renders_in_chromium PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 60)
 
 # The audit (tools/audit/): the convention fingerprint on synthetic libraries
 # with known conventions, and every recorded finding reproduced against the

@@ -89,11 +89,17 @@ std::string scatter(const std::vector<point>& pts, const y_axis& ya, double budg
        label(x0 - 4, band_bottom - 3, "end", "inf/nan") + "\n";
   // y ticks: decades, at most ~8 of them whatever the range (1e-3 .. 1e300).
   int lo = static_cast<int>(ya.lo), hi = static_cast<int>(ya.hi);
-  int step = std::max(1, (hi - lo + 7) / 8);
-  for (int k = lo; k <= hi; k += step) {
+  int step = 1;
+  for (int nice : {1, 2, 5, 10, 20, 50, 100, 200, 500})
+    if ((step = nice) * 8 >= hi - lo) break;
+  auto y_tick = [&](int k, const std::string& l) {
     double y = y1 - (k - ya.lo) / (ya.hi - ya.lo) * (y1 - y0);
-    s += line(x0 - 4, y, x0, y, "axis") + label(x0 - 6, y + 3.5, "end", k == lo ? "≤" + decade_label(k) : decade_label(k));
-  }
+    s += line(x0 - 4, y, x0, y, "axis") + label(x0 - 6, y + 3.5, "end", l);
+  };
+  // The bottom edge holds everything below the floor, 0 included.
+  y_tick(lo, "≤" + decade_label(lo));
+  for (int k = hi; k > lo; --k)
+    if (k % step == 0 && (k - lo) * 8 >= step) y_tick(k, decade_label(k));
   // x ticks: 0 on the left edge, then every 4th decade up to 1.
   s += '\n';
   s += line(x0, y1, x0, y1 + 4, "axis") + label(x0, y1 + 15, "middle", "0");
