@@ -187,6 +187,9 @@ def pixels(p):
 blank_above = pixels({"x": 0, "y": 0, "w": w, "h": 8})
 for p in plots:
     name = f"{p['library']}/{p['operation']}/{p['kind']}"
+    if p["y"] + p["h"] > h:
+        check(False, f"{name}: below the screenshot (the page is taller than {h} px)")
+        continue
     dark, coloured = pixels(p)
     area = p["w"] * p["h"]
     # Axes, ticks and labels alone darken well over 1% of a plot.

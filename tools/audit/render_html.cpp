@@ -22,7 +22,7 @@ th, td { border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: left; vertica
 th { background: #f2f2f2; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 td.within { background: #e8f5e9; } td.over { background: #fdecea; } td.na { color: #888; }
-code { font-family: ui-monospace, monospace; font-size: 0.95em; word-break: break-all; }
+code { font-family: ui-monospace, monospace; font-size: 0.95em; overflow-wrap: break-word; }
 .problems { color: #a00; } .ok { color: #070; }
 .plots { display: flex; flex-wrap: wrap; gap: 8px; margin: 0.5em 0 1em; }
 svg.plot { background: #fff; border: 1px solid #ddd; font-size: 10px; }

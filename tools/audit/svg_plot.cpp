@@ -114,7 +114,8 @@ std::string scatter(const std::vector<point>& pts, const y_axis& ya, double budg
   bool has_budget = std::isfinite(budget) && budget > 0;
   if (has_budget) {
     double y = ya.pixel({error_value::kind::finite, budget});
-    s += line(x0, y, x1, y, "budget") + label(x1 - 2, y - 3, "end", "budget " + detail::format_number(budget), "budget-label");
+    // Label at the left: the marks crowd the right end (angles near 1 rad).
+    s += line(x0, y, x1, y, "budget") + label(x0 + 20, y - 3, "start", "budget " + detail::format_number(budget), "budget-label");
   }
   // Marks grouped by state, colours on the group: keeps each mark short (files
   // of 10^5 marks) and its class exactly "mark".
@@ -198,7 +199,8 @@ std::string histogram_plot(const json& operation, std::string_view library) {
   s += "<g class=\"bars\">\n";
   for (std::size_t i = 0; i < n; ++i) {
     double hgt = max_count > 0 ? count(i) / max_count * (y1 - hy0) : 0;
-    bool over = std::isfinite(budget) && edge(i) >= budget;
+    // Red only when the whole bin is over: [0.5, 1) with budget 0.5 holds 0.5.
+    bool over = std::isfinite(budget) && edge(i) > budget;
     std::string range(1, '[');
     range += detail::format_number(edge(i)) + ", " +
                         (i + 1 < n || !open_last ? detail::format_number(edge(i + 1)) + ")" : "∞)");
