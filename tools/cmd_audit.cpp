@@ -105,6 +105,7 @@ int cmd_audit(int argc, char** argv) {
         else if (a == "--convention") convention = option_value(argc, argv, i);
         else if (a == "--all") all = true;
         else if (a == "--list") list = true;
+        else if (a == "--shrink") o.shrink = true;
         else if (a == "--out") out = option_value(argc, argv, i);
         else if (a == "--vectors") o.vectors = option_value(argc, argv, i);
         else if (a == "--findings") o.findings_dir = option_value(argc, argv, i);
@@ -112,6 +113,7 @@ int cmd_audit(int argc, char** argv) {
             const long l = parse_long(a, option_value(argc, argv, i));
             if (l != 1 && l != 2) throw usage_error("--level must be 1 or 2");
             o.props_level = static_cast<int>(l);
+            if (l == 2) o.shrink = true;
         } else if (a == "--timeout") {
             o.timeout = static_cast<double>(parse_long(a, option_value(argc, argv, i)));
             if (o.timeout <= 0) throw usage_error("--timeout must be positive (seconds)");

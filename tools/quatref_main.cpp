@@ -55,12 +55,14 @@ constexpr const char* usage =
     "      Exit 0: every law held; 1: a law failed; 2: a usage error.\n"
     "\n"
     "  audit (--lib NAME | --exec 'COMMAND' [--convention SPEC] | --all | --list)\n"
-    "        [--out DIR] [--vectors PATH] [--level 1|2] [--timeout S]\n"
+    "        [--out DIR] [--vectors PATH] [--level 1|2] [--shrink] [--timeout S]\n"
     "      audit third-party libraries (tools/audit/README.md): probe each one's\n"
     "      conventions, check it on the vectors of the probed convention, run the\n"
     "      laws, reproduce its recorded findings (tools/audit/findings/), and write\n"
     "      DIR/audit.json, audit.md and audit.html (default DIR quatref-audit).\n"
-    "      --list names the libraries this build can reach. Exit 0: the report is\n"
+    "      --shrink (implied by --level 2) shrinks each operation's failures to\n"
+    "      minimal inputs. --list names the libraries this build can reach.\n"
+    "      Exit 0: the report is\n"
     "      written (library failures are its content); 1: a recorded finding no\n"
     "      longer reproduces; 2: a usage error or a library that cannot start.\n";
 

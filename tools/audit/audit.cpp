@@ -1,5 +1,6 @@
 // The audit of one library (audit.hpp).
 #include "audit.hpp"
+#include "shrink.hpp"
 
 #include <catalogue.hpp>
 #include <cases.hpp>
@@ -131,6 +132,26 @@ std::string hex_values(const vec::values& vs) {
 bool command_succeeds(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()) == 0; }
 
 const std::set<std::string> kOwnSubjects = {"reference-double", "naive", "fast", "fast-accurate", "fast-batch"};
+
+/// The failures of one operation, shrunk: the first failure of each distinct
+/// (failure kind, flags) class, at most four, duplicates of a result dropped.
+json shrink_operation(vec::subject& s, const std::string& op, const vec::check_report& rep,
+                      const std::map<std::string, vec::values>& inputs, const audit_options& o) {
+    json out = json::array();
+    std::set<std::string> classes;
+    std::set<vec::values> results;
+    for (const auto& f : rep.failures) {
+        if (f.what.rfind(op + " [", 0) != 0 || !inputs.count(f.id)) continue;
+        std::string cls = f.what.find("> budget") != std::string::npos ? "error" : f.what.substr(f.what.find(':') + 1);
+        for (const auto& fl : f.flags) cls += " " + fl;
+        if (!classes.insert(cls).second || classes.size() > 4) continue;
+        const shrunk r = shrink_failure(s, op, inputs.at(f.id), f.what, o.work_dir);
+        if (!results.insert(r.input).second) continue;
+        out.push_back({{"from", f.id}, {"flags", f.flags}, {"input", hex_values(r.input)}, {"failure", r.failure},
+                       {"rounds", r.rounds}, {"candidates", r.candidates}});
+    }
+    return out;
+}
 
 }  // namespace
 
@@ -339,9 +360,11 @@ json audit_library(const library& lib, const audit_options& o) {
 
     // The vectors of the probed convention, with every test's error and angle.
     std::map<std::string, std::vector<sample>> samples;
+    std::map<std::string, vec::values> failing_inputs;  // test id -> canonical inputs, for shrinking
     const vec::check_report rep = vec::run_check(s, vec::vector_files(o.vectors), [&](const vec::test_observation& t) {
         angle_pair a;
         if (t.measured && input_angle(*t.op, *t.inputs, a)) samples[t.op->name].push_back({a.angle, a.pi_minus, t.error, t.id});
+        if (!t.passed && o.shrink) failing_inputs[t.id] = *t.inputs;
     });
     json ops = json::array();
     for (const auto& op : vec::operations()) {
@@ -380,6 +403,7 @@ json audit_library(const library& lib, const audit_options& o) {
             sj.push_back({{"angle", x.angle}, {"pi_minus_angle", x.pi_minus}, {"error", error_value(x.error)}, {"id", x.id}});
         oj["samples"] = sj;
         oj["histogram"] = histogram(all->errors);
+        if (o.shrink) oj["shrunk"] = shrink_operation(s, op.name, rep, failing_inputs, o);
         ops.push_back(oj);
     }
     j["operations"] = ops;

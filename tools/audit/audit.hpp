@@ -36,6 +36,7 @@ struct audit_options {
     std::filesystem::path findings_dir;  ///< tools/audit/findings
     std::filesystem::path work_dir;      ///< scratch (the findings' vector files)
     int props_level = 1;
+    bool shrink = false;                 ///< shrink the failures of each operation (shrink.hpp)
     double timeout = 10;
 };
 
