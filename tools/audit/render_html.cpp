@@ -119,6 +119,13 @@ void operations(std::string& o, const json& lib) {
     o += "</tr>\n";
   }
   o += "</table>\n";
+  // Minimal failing inputs (quatref audit --shrink), where the report has them.
+  std::string shrunk;
+  for (const json& op : ops)
+    for (const json& sh : items(field(op, "shrunk")))
+      shrunk += "<li>" + code(text(field(op, "operation"))) + " " + esc(field(sh, "failure")) + "<br>input <code>" +
+                esc(field(sh, "input")) + "</code> (shrunk from test " + code(text(field(sh, "from"))) + ")</li>\n";
+  if (!shrunk.empty()) o += "<h3>Minimal failing inputs</h3>\n<ul class=\"shrunk\">\n" + shrunk + "</ul>\n";
   // The pictures, one figure per operation that has samples or a histogram.
   std::string name = text(field(lib, "name")), plots;
   for (const json& op : ops) {

@@ -102,6 +102,13 @@ void operations(std::string& o, const json& lib) {
     o += "\n";
   }
   o += "\n";
+  // Minimal failing inputs (quatref audit --shrink), where the report has them.
+  std::string shrunk;
+  for (const json& op : ops)
+    for (const json& sh : items(field(op, "shrunk")))
+      shrunk += "- " + md_code(text(field(op, "operation"))) + " " + md_text(text(field(sh, "failure"))) + ": input " +
+                md_code(text(field(sh, "input"))) + " (shrunk from test " + md_code(text(field(sh, "from"))) + ")\n";
+  if (!shrunk.empty()) o += "#### Minimal failing inputs\n\n" + shrunk + "\n";
 }
 
 void properties(std::string& o, const json& lib) {

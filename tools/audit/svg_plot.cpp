@@ -153,7 +153,10 @@ std::string angle_plots(const json& operation, std::string_view library) {
     error_value e = detail::parse_error(field(sm, "error"));
     if (e.finite()) max_finite = std::max(max_finite, e.v);
     bool far = angle > pi / 2;
-    double x = far ? pi - angle : angle;
+    // pi - angle from the report where it has it: computed from the input
+    // directly, it resolves angles within ulp(pi) = 4e-16 of pi.
+    const json& pm = field(sm, "pi_minus_angle");
+    double x = far ? (pm.is_number() ? std::max(pm.get<double>(), 0.0) : pi - angle) : angle;
     double x_log = x > 0 ? std::max(std::log10(x), angle_floor_log) : angle_floor_log;
     (far ? nearpi : near0).push_back({x_log, e, text(field(sm, "id"))});
   }
