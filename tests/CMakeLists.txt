@@ -189,3 +189,6 @@ set_tests_properties(audit.html_renders_in_chromium PROPERTIES LABELS integratio
 quatref_add_test(audit_fingerprint_test LABEL unit SOURCES audit_fingerprint_test.cpp LIBS quatref_audit)
 quatref_add_test(audit_findings_test LABEL integration SOURCES audit_findings_test.cpp LIBS quatref_audit)
 target_compile_definitions(audit_findings_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME cli.audit_exec_probes_the_wire_and_refuses_bad_usage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/audit_cli_test.sh $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.audit_exec_probes_the_wire_and_refuses_bad_usage PROPERTIES LABELS cli TIMEOUT 120)

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# audit_cli_test.sh QUATREF SOURCE_DIR
+#
+# `quatref audit` end to end on the protocol example adapter in its
+# scalar-last mode, declared as nothing (so scalar_first by default): the
+# fingerprint must find the storage order on the wire, say that it differs
+# from the declaration, and check the adapter in the probed order, where it
+# passes everything it implements. Also the usage errors (exit 2) and an
+# unwritable output folder (exit 2, nothing written).
+set -uo pipefail
+quatref="$1"
+src="$2"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$quatref" audit --exec "/usr/bin/python3 $src/tools/adapters/python_example.py --scalar-last" --out "$out/r" >"$out/log" 2>&1
+status=$?
+[ $status -eq 0 ] || { cat "$out/log"; fail "audit --exec exited $status"; }
+for f in audit.json audit.md audit.html; do [ -s "$out/r/$f" ] || fail "$f not written"; done
+/usr/bin/python3 - "$out/r/audit.json" <<'PY' || exit 1
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["format"] == "quatref-audit/1", d["format"]
+(lib,) = d["libraries"]
+fp = lib["fingerprint"]
+traits = {t["trait"]: t["value"] for t in fp["traits"]}
+assert traits["storage"] == "scalar_last", traits
+assert traits["product"] == "hamilton" and traits["rotation"] == "active", traits
+assert fp["convention"]["storage"] == "scalar_last", fp["convention"]
+assert not fp["consistent"] and any("storage probed scalar_last, declared scalar_first" in p for p in fp["problems"]), fp
+ops = [o for o in lib["operations"] if o["available"]]
+assert len(ops) >= 5, [o["operation"] for o in ops]
+failed = sum(o["failed"] for o in ops)
+run = sum(o["run"] for o in ops)
+assert run > 500 and failed == 0, (run, failed)  # the example implements 6+ operations of ~100+ tests each
+assert lib["properties"]["failed"] == 0 and lib["properties"]["passed"] > 0, lib["properties"]
+assert any(r["library"] == lib["name"] for r in d["summary"])
+print("audit --exec: storage probed scalar_last; %d tests in %d operations, 0 failed" % (run, len(ops)))
+PY
+
+"$quatref" audit --lib no-such-library --out "$out/x" >/dev/null 2>"$out/err"; s=$?
+[ $s -eq 2 ] && grep -q "unknown library 'no-such-library'" "$out/err" || fail "unknown library: exit $s, $(cat "$out/err")"
+"$quatref" audit --out "$out/x" >/dev/null 2>"$out/err"; s=$?
+[ $s -eq 2 ] && grep -q "exactly one of --lib NAME, --exec 'COMMAND' or --all" "$out/err" || fail "no target: exit $s"
+"$quatref" audit --lib eigen --all >/dev/null 2>"$out/err"; s=$?
+[ $s -eq 2 ] || fail "--lib with --all: exit $s"
+"$quatref" audit --exec 'exit 3' --out "$out/x" >/dev/null 2>"$out/err"; s=$?
+[ $s -eq 2 ] || fail "a subject that does not start: exit $s, $(cat "$out/err")"
+[ ! -e "$out/x/audit.json" ] || fail "a failed audit left a report"
+touch "$out/file"
+"$quatref" audit --exec "/usr/bin/python3 $src/tools/adapters/python_example.py" --out "$out/file/sub" >/dev/null 2>"$out/err"; s=$?
+[ $s -eq 2 ] && grep -q "cannot create the folder" "$out/err" || fail "unwritable output: exit $s, $(cat "$out/err")"
+echo "audit CLI: all checks passed"
