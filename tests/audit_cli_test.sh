@@ -29,6 +29,7 @@ assert traits["storage"] == "scalar_last", traits
 assert traits["product"] == "hamilton" and traits["rotation"] == "active", traits
 assert fp["convention"]["storage"] == "scalar_last", fp["convention"]
 assert not fp["consistent"] and any("storage probed scalar_last, declared scalar_first" in p for p in fp["problems"]), fp
+assert any(f["class"] == "convention" and "storage probed scalar_last" in f["summary"] for f in lib["findings"]), lib["findings"]
 ops = [o for o in lib["operations"] if o["available"]]
 assert len(ops) >= 5, [o["operation"] for o in ops]
 failed = sum(o["failed"] for o in ops)

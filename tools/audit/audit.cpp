@@ -424,7 +424,15 @@ json audit_library(const library& lib, const audit_options& o) {
 
     json findings;
     reproduce_findings(s, fp.convention, lib.name, o, &findings);
-    j["findings"] = findings.is_null() ? json::array() : findings;
+    if (findings.is_null()) findings = json::array();
+    // An unknown or inconsistent convention is itself a finding: the probe's
+    // problems, each as a convention finding confirmed by this run's probe.
+    for (std::size_t k = 0; k < fp.problems.size(); ++k)
+        findings.push_back({{"id", lib.name + "-fingerprint-" + std::to_string(k + 1)}, {"class", "convention"},
+                            {"operation", ""}, {"summary", "fingerprint: " + fp.problems[k]}, {"input", ""},
+                            {"expected", ""}, {"observed", ""}, {"error", ""}, {"source", "the probes of tools/audit/fingerprint.cpp"},
+                            {"upstream", nullptr}, {"confirmed", true}});
+    j["findings"] = findings;
     return j;
 }
 
