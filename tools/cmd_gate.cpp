@@ -150,7 +150,7 @@ int cmd_gate(int argc, char** argv) {
         for (const auto& l : audit::known_libraries(QUATREF_SOURCE_DIR))
             if (l.unavailable.empty()) todo.push_back(l);
             else skipped += "  " + l.name + ": " + l.unavailable + "\n";
-        std::printf("\naudit of %zu third-party libraries (quatref audit --all; report in %s)\n", todo.size(), audit_out.c_str());
+        std::printf("\naudit of %zu libraries: quatref::fast and the third-party ones (quatref audit --all; report in %s)\n", todo.size(), audit_out.c_str());
         std::fflush(stdout);
         const audit_run r = run_audits(todo, ao, audit_out.string());
         if (!skipped.empty()) std::printf("not available here:\n%s", skipped.c_str());

@@ -156,7 +156,8 @@ json shrink_operation(vec::subject& s, const std::string& op, const vec::check_r
 }  // namespace
 
 std::vector<library> known_libraries(const std::filesystem::path& src) {
-    std::vector<library> out;
+    // quatref::fast first: the yardstick, with proven bounds where Gappa proves them.
+    std::vector<library> out = {{"fast", "in-process", "", vec::make_builtin_subject("fast")->convention(), ""}};
     for (const auto& n : vec::builtin_subject_names()) {
         if (kOwnSubjects.count(n)) continue;
         out.push_back({n, "in-process", "", vec::make_builtin_subject(n)->convention(), ""});
@@ -437,13 +438,25 @@ json audit_library(const library& lib, const audit_options& o) {
 }
 
 json summary_rows(const json& libraries) {
+    // quatref::fast's machine-checked bounds (vectors/proofs/README.md: the
+    // largest per-component bound of each script, in u, for the evaluation
+    // order fast shares with the reference): upper bounds, where every other
+    // figure of the table is the worst error seen, a lower bound.
+    const std::map<std::string, double> proven = {{"product", 4.0196}, {"rotate", 14.68}, {"to_matrix", 11.047}};
     json rows = json::array();
     for (const auto& lib : libraries)
         for (const auto& op : lib["operations"]) {
             if (!op.value("available", false)) continue;
-            rows.push_back({{"library", lib["name"]}, {"operation", op["operation"]}, {"unit", op["unit"]},
-                            {"budget", op["budget"]}, {"worst", op["worst"]}, {"within_budget", op["failed"] == 0},
-                            {"failed", op["failed"]}, {"run", op["run"]}, {"bound", "observed"}});
+            json r = {{"library", lib["name"]}, {"operation", op["operation"]}, {"unit", op["unit"]},
+                      {"budget", op["budget"]}, {"worst", op["worst"]}, {"within_budget", op["failed"] == 0},
+                      {"failed", op["failed"]}, {"run", op["run"]}, {"bound", "observed"}};
+            const auto it = proven.find(op["operation"].get<std::string>());
+            if (lib["name"] == "fast" && it != proven.end()) {
+                r["observed_worst"] = op["worst"];
+                r["worst"] = it->second;
+                r["bound"] = "proven";
+            }
+            rows.push_back(r);
         }
     return rows;
 }

@@ -26,9 +26,10 @@ struct library {
     std::string unavailable;       ///< non-empty: why it cannot run here
 };
 
-/// The third-party libraries: every in-process subject built into this tool
-/// (not quatref's own) and the protocol adapters of tools/adapters/ under
-/// `source_dir`, each with `unavailable` set when its runtime is missing.
+/// The libraries: quatref::fast first (the yardstick: its proven bounds go
+/// into the summary), then every third-party in-process subject built into
+/// this tool and the protocol adapters of tools/adapters/ under `source_dir`,
+/// each with `unavailable` set when its runtime is missing.
 std::vector<library> known_libraries(const std::filesystem::path& source_dir);
 
 struct audit_options {
