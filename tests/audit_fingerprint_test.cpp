@@ -123,7 +123,8 @@ TEST(Fingerprint, AMatrixThatIsTheTransposeOfTheRotationIsAProblem) {
 TEST(Fingerprint, TheAxisAngleRangeIsReported) {
     auto a = quatref::vec::make_static_subject<toy<false, false, false, range::zero_two_pi>>();
     auto b = quatref::vec::make_static_subject<toy<false, false, false, range::minus_pi_pi>>();
-    EXPECT_EQ(trait(probe_of(*a), "axis_angle_range"), "[0, 2pi) (3pi/2 about z)");
+    // The toy's 2 atan2(|v|, w) gives 2 pi for -1: the range is closed.
+    EXPECT_EQ(trait(probe_of(*a), "axis_angle_range"), "[0, 2pi] (3pi/2 about z; 2pi for -1)");
     EXPECT_EQ(trait(probe_of(*b), "axis_angle_range"), "(-pi, pi] (-pi/2 about z)");
 }
 

@@ -266,12 +266,17 @@ std::vector<finding_check> reproduce_findings(vec::subject& s, const vec::conven
                 std::string e;
                 if (t["result"] == "invalid") e = "invalid: " + t.value("reason", "");
                 else {
+                    // In the operation's output order and canonical (w, x, y, z), as
+                    // `input` and `observed` are (the file stores the library's order).
                     const auto& ex = t["result"] == "valid" ? t["expected"] : t["alternatives"][0]["expected"];
-                    for (const auto& [k, v] : ex.items()) {
-                        std::string part;
-                        for (const auto& x : v) part += (part.empty() ? "" : " ") + x.get<std::string>();
-                        e += (e.empty() ? "" : " | ") + part;
+                    const auto& info = vec::operation(g["operation"].get<std::string>());
+                    vec::values vs;
+                    for (const auto& [oname, okind] : info.outputs) {
+                        std::vector<double> v;
+                        for (const auto& x : ex.at(oname)) v.push_back(vec::parse_hex(x.get<std::string>()));
+                        vs.push_back(okind == vec::kind::quat ? vec::from_storage(c.storage, v) : v);
                     }
+                    e = hex_values(vs);
                 }
                 expected[t["id"].get<std::string>()] = e;
             }

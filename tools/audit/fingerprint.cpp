@@ -205,7 +205,12 @@ fingerprint probe(vec::subject& s, vec::subject* raw, const vec::convention_spec
         constexpr double pi = 3.14159265358979323846;
         std::string v = "other";
         if (std::fabs(a - pi / 2) < kTol && near(axis, {0, 0, -1})) v = "[0, pi] (pi/2 about -z)";
-        else if (std::fabs(a - 3 * pi / 2) < kTol && near(axis, {0, 0, 1})) v = "[0, 2pi) (3pi/2 about z)";
+        else if (std::fabs(a - 3 * pi / 2) < kTol && near(axis, {0, 0, 1})) {
+            // Closed or open at 2 pi: what does -1 (a full turn) give?
+            const auto full = ask(s, "to_axis_angle", {{-1, 0, 0, 0}});
+            const bool closed = full && std::fabs((*full)[1][0] - 2 * pi) < kTol;
+            v = closed ? "[0, 2pi] (3pi/2 about z; 2pi for -1)" : "[0, 2pi) (3pi/2 about z)";
+        }
         else if (std::fabs(a + pi / 2) < kTol && near(axis, {0, 0, 1})) v = "(-pi, pi] (-pi/2 about z)";
         if (v == "other") problem("to_axis_angle of a three-quarter turn is not that rotation in any usual range: " + e);
         f.traits.push_back({"axis_angle_range", v, e});

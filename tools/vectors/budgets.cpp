@@ -35,7 +35,7 @@ budget_info budget_for(const operation_info& op) {
     return table.at(op.name);
 }
 
-double non_orthogonal_budget(double base, double d) { return base + d * 0x1p53; }
+double non_orthogonal_budget(double base, double d, bool single) { return base + d * (single ? 0x1p24 : 0x1p53); }
 
 double angle_aware_budget(const operation_info& op, double base, const values& in) {
     auto len = [](const std::vector<double>& v, std::size_t from) {

@@ -19,7 +19,7 @@ budget_info budget_for(const operation_info& op);
 /// For from_matrix on a non-orthogonal matrix M, the budget grows with the
 /// distance of M from orthogonality d = ||M^T M - I||_F: budget + d / u
 /// (vectors/README.md, "from_matrix").
-double non_orthogonal_budget(double base, double d);
+double non_orthogonal_budget(double base, double d, bool single = false);
 
 /// Operations whose answer depends on an angle computed from the inputs
 /// (|v| for exp, |r| for from_rotation_vector, |w| dt for propagate, and t

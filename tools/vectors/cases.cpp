@@ -227,6 +227,39 @@ const std::map<std::string, std::string>& ambiguity_notes() {
     return notes;
 }
 
+void infer_ambiguity(test_case& c) {
+    if (!c.ambiguity.empty()) return;
+    for (const auto& v : c.inputs)
+        for (double x : v)
+            if (!std::isfinite(x)) return;
+    if ((c.op == "to_axis_angle" || c.op == "to_rotation_vector") && c.inputs[0][0] == 0 &&
+        !(c.inputs[0][1] == 0 && c.inputs[0][2] == 0 && c.inputs[0][3] == 0))
+        c.ambiguity = "EitherAxisSignAtPi";
+    if (c.op == "slerp") {
+        const auto &a = c.inputs[0], &b = c.inputs[1];
+        mp dot(0), na(0), nb(0);  // 201 bits: a product of doubles is exact in 106, four sum exactly unless 95 binades apart
+        for (int i = 0; i < 4; ++i) dot += mp(a[i]) * mp(b[i]), na += mp(a[i]) * mp(a[i]), nb += mp(b[i]) * mp(b[i]);
+        if (dot == 0 && na != 0 && nb != 0) c.ambiguity = "EitherArcAtOrthogonal";
+    }
+}
+
+double to_binary32_input(double x) {
+    if (x == 0 || !std::isfinite(x)) return x;
+    // Exponents within +-60 are kept (products of two such stay in float's
+    // range); beyond, [61, 1023] is compressed linearly onto [61, 127] and
+    // [-1074, -61] onto [-149, -61], so a double input that overflows or
+    // underflows a square (2^600, 2^-600, a subnormal) becomes a float input
+    // that does the same in float (2^98, 2^-107, a float subnormal). The
+    // significand is then rounded to float's 24 bits, once (the scaled double
+    // is exact, its conversion to float correctly rounded, subnormals included).
+    const int e = std::ilogb(x);
+    int f = e;
+    if (e > 60) f = 60 + static_cast<int>(std::lround((e - 60) * (127.0 - 60) / (1023 - 60)));
+    if (e < -60) f = -60 - static_cast<int>(std::lround((-60 - e) * (149.0 - 60) / (1074 - 60)));
+    const double m = std::ldexp(std::scalbn(x, -e), f);  // x's significand at exponent f (exact: f in float's range)
+    return static_cast<double>(static_cast<float>(m));
+}
+
 std::vector<test_case> build_cases(const operation_info& op, const convention_spec& conv, std::uint64_t seed,
                                    long n, bool curated) {
     builder b(op, conv, seed);
@@ -498,6 +531,14 @@ std::vector<test_case> build_cases(const operation_info& op, const convention_sp
     }
     // Ambiguities the builder can recognise from the input: a half turn's axis.
     std::vector<test_case> out = b.take();
+    // binary32: every input mapped into float (to_binary32_input), before the
+    // flags and ambiguities below are read off the inputs.
+    if (conv.single())
+        for (auto& c : out) {
+            for (auto& v : c.inputs)
+                for (double& x : v) x = to_binary32_input(x);
+            c.comment += " (binary32: rounded to float, exponents beyond +-60 compressed)";
+        }
     // Every quaternion input (and rotation axis) that is not unit to 2^-40 is
     // flagged NonUnit, whatever class it was built for: formulas that assume
     // |q| = 1 fail on all of them (e.g. the random components in [-1, 1)).
@@ -508,7 +549,9 @@ std::vector<test_case> build_cases(const operation_info& op, const convention_sp
             if (!q && !axis) continue;
             mp n2(0);
             for (double x : c.inputs[i]) n2 += mp(x) * mp(x);
-            if (isfinite(n2) && n2 != 0 && abs(n2 - mp(1)) > mp(1) / pow(mp(2), 40)) non_unit = true;
+            // 2^-40 in binary64; in binary32 a unit quaternion rounded to float is
+            // off by up to ~4 2^-24, so there 2^-20.
+            if (isfinite(n2) && n2 != 0 && abs(n2 - mp(1)) > mp(1) / pow(mp(2), conv.single() ? 20 : 40)) non_unit = true;
         }
         if (non_unit && std::find(c.flags.begin(), c.flags.end(), "NonUnit") == c.flags.end())
             c.flags.push_back("NonUnit");

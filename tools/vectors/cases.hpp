@@ -50,7 +50,20 @@ private:
     quatref::ref::splitmix64 g_;
 };
 
-/// Every case of one operation in one convention, at the given level.
+/// For a case built elsewhere (a finding, a shrink candidate): the
+/// ambiguity the builders would have given it, read off its inputs: a half
+/// turn's axis sign (to_axis_angle, to_rotation_vector with w = 0) and slerp
+/// between exactly orthogonal quaternions (both arcs are shortest).
+void infer_ambiguity(test_case& c);
+
+/// A double input mapped into binary32 (vectors/README.md, "binary32"):
+/// exponents within +-60 kept, those beyond compressed onto float's range
+/// (2^1023 -> 2^127, 2^-1074 -> 2^-149), the significand rounded to float.
+/// 0, infinities and NaN unchanged.
+double to_binary32_input(double x);
+
+/// Every case of one operation in one convention, at the given level; for a
+/// binary32 convention, with every input mapped by to_binary32_input.
 /// Level 1: curated + structured + `random_count` random cases.
 std::vector<test_case> build_cases(const operation_info& op, const convention_spec& conv, std::uint64_t seed,
                                    long random_count, bool with_curated);

@@ -39,8 +39,14 @@ struct convention_spec {
     std::string product = "hamilton";     ///< hamilton | shuster
     std::string storage = "scalar_first"; ///< scalar_first | scalar_last
     std::string sense = "active";         ///< active | passive
+    /// binary64 | binary32: the floating-point format of the inputs, of the
+    /// correctly rounded expected values and of the budgets' unit (u = 2^-53 or
+    /// 2^-24, ulps of that format). Named in str() only when binary32, so that
+    /// binary64 keys and test ids are what they were before binary32 existed.
+    std::string precision = "binary64";
     friend bool operator==(const convention_spec&, const convention_spec&) = default;
-    std::string str() const { return product + "/" + sense + "/" + storage; }
+    std::string str() const { return product + "/" + sense + "/" + storage + (precision == "binary32" ? "/binary32" : ""); }
+    bool single() const { return precision == "binary32"; }
 };
 
 struct operation_info {

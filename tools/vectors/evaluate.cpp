@@ -130,6 +130,14 @@ template <class T>
 double to_double(const T& x) {
     return static_cast<double>(x);  // correct rounding to nearest (mpfr_get_d / cpp_bin_float convert_to)
 }
+/// Correctly rounded to the case's format: to double, or to float (mpfr_get_flt /
+/// cpp_bin_float convert_to<float>: one rounding, with float's subnormals and
+/// overflow; never through double, which could round twice), held as a double
+/// (exactly).
+template <class T>
+double to_format(const T& x, bool single) {
+    return single ? static_cast<double>(static_cast<float>(x)) : static_cast<double>(x);
+}
 
 /// True when x is within a relative 10^-40 of the midpoint between two doubles
 /// but not on it (then the working-precision value cannot decide the rounding:
@@ -137,10 +145,13 @@ double to_double(const T& x) {
 /// the computation was exact — which, at 2325 bits, sums of products of doubles
 /// always are — and then the tie rounds to even, as the conversion does.
 template <class T>
-bool near_midpoint(const T& x, double rounded, bool exact_ties_ok) {
+bool near_midpoint(const T& x, double rounded, bool exact_ties_ok, bool single) {
     if (x == T(0) || !std::isfinite(rounded)) return false;
-    const double up = std::nextafter(rounded, std::numeric_limits<double>::infinity());
-    const double dn = std::nextafter(rounded, -std::numeric_limits<double>::infinity());
+    const float f = static_cast<float>(rounded);  // exact when single
+    const double up = single ? static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity()))
+                             : std::nextafter(rounded, std::numeric_limits<double>::infinity());
+    const double dn = single ? static_cast<double>(std::nextafter(f, -std::numeric_limits<float>::infinity()))
+                             : std::nextafter(rounded, -std::numeric_limits<double>::infinity());
     const T mid_up = (T(rounded) + T(up)) / T(2), mid_dn = (T(rounded) + T(dn)) / T(2);
     if (exact_ties_ok && (x == mid_up || x == mid_dn)) return false;
     const T tol = T(abs(x)) / pow(T(10), 40);
@@ -155,7 +166,8 @@ bool polynomial_op(const std::string& op) {
 }
 
 template <class A, class B>
-bool certify(const std::vector<outputs<A>>& a, const std::vector<outputs<B>>& b, bool exact_ties_ok, std::string& why) {
+bool certify(const std::vector<outputs<A>>& a, const std::vector<outputs<B>>& b, bool exact_ties_ok, bool single,
+             std::string& why) {
     if (a.size() != b.size()) return why = "backends disagree on the number of answers", false;
     using wide = mpfr_real_t<800>;
     const wide tol = wide(1) / pow(wide(10), certify_digits);
@@ -164,24 +176,24 @@ bool certify(const std::vector<outputs<A>>& a, const std::vector<outputs<B>>& b,
             for (std::size_t i = 0; i < a[k][o].size(); ++i) {
                 const A& x = a[k][o][i];
                 const wide xa(x.str(0, std::ios_base::scientific)), xb(b[k][o][i].str(0, std::ios_base::scientific));
-                const double d = to_double(x);
-                if (!std::isfinite(d)) return why = "the result is not finite in double", false;
-                if (d != to_double(b[k][o][i])) return why = "backends round to different doubles", false;
+                const double d = to_format(x, single);
+                if (!std::isfinite(d)) return why = single ? "the result is not finite in float" : "the result is not finite in double", false;
+                if (d != to_format(b[k][o][i], single)) return why = "backends round to different values", false;
                 if (xa != xb && wide(abs(wide(xa - xb))) > tol * wide(abs(xa)))
                     return why = "backends agree to fewer than 45 digits", false;
-                if (near_midpoint(x, d, exact_ties_ok)) return why = "the value is too close to a rounding midpoint", false;
+                if (near_midpoint(x, d, exact_ties_ok, single)) return why = "the value is too close to a rounding midpoint", false;
             }
     return true;
 }
 
 template <class T>
-answer to_answer(const outputs<T>& o) {
+answer to_answer(const outputs<T>& o, bool single) {
     answer a;
     for (const auto& comp : o) {
         std::vector<double> r;
         std::vector<std::string> e;
         for (const T& x : comp) {
-            r.push_back(to_double(x));
+            r.push_back(to_format(x, single));
             e.push_back(x == T(0) ? std::string("0") : x.str(exact_digits - 1, std::ios_base::scientific));
         }
         a.rounded.push_back(std::move(r));
@@ -211,11 +223,15 @@ bool evaluate_at(const test_case& c, evaluation& ev, bool exact_ties_ok, std::st
         return false;
     }
     const std::vector<outputs<B>> rb = compute<B>(c, sb);
-    if (!certify(ra, rb, exact_ties_ok, why)) return false;
+    const bool single = c.conv.single();
+    if (!certify(ra, rb, exact_ties_ok, single, why)) return false;
     ev.res = ra.size() > 1 ? result::acceptable : result::valid;
     ev.answers.clear();
-    for (const auto& o : ra) ev.answers.push_back(to_answer(o));
-    ev.scale = std::max(to_double(sa), std::numeric_limits<double>::min());
+    for (const auto& o : ra) ev.answers.push_back(to_answer(o, single));
+    // The normwise scale in the format (its smallest normal number at least: a
+    // scale of 0 would make every error infinite).
+    ev.scale = single ? std::max(to_format(sa, true), static_cast<double>(std::numeric_limits<float>::min()))
+                      : std::max(to_double(sa), std::numeric_limits<double>::min());
     return true;
 }
 

@@ -223,8 +223,9 @@ convention_spec parse_convention(const std::string& spec) {
         if (w == "hamilton" || w == "shuster") c.product = w;
         else if (w == "active" || w == "passive") c.sense = w;
         else if (w == "scalar_first" || w == "scalar_last") c.storage = w;
+        else if (w == "binary64" || w == "binary32") c.precision = w;
         else throw std::invalid_argument("unknown convention word '" + w +
-                                         "' (want hamilton|shuster, active|passive, scalar_first|scalar_last)");
+                                         "' (want hamilton|shuster, active|passive, scalar_first|scalar_last, binary64|binary32)");
     };
     for (char ch : spec) {
         if (ch == ',' || ch == '/' || ch == ' ') take(word), word.clear();

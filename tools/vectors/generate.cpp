@@ -32,14 +32,23 @@ using ojson = nlohmann::ordered_json;
 /// The conventions an operation's vectors are stated in: the default
 /// (Hamilton, active, scalar-first) in full; each other product or sense it
 /// depends on, and scalar-last storage, with fewer random cases.
-std::vector<std::pair<convention_spec, long>> conventions_of(const operation_info& op, long n) {
-    std::vector<std::pair<convention_spec, long>> r = {{convention_spec{}, n}};
-    if (op.depends_on_product) r.push_back({{"shuster", "scalar_first", "active"}, n / 2});
-    if (op.depends_on_sense) r.push_back({{"hamilton", "scalar_first", "passive"}, n / 2});
+std::vector<std::pair<convention_spec, long>> conventions_of(const operation_info& op, long n, int binary32) {
+    std::vector<std::pair<convention_spec, long>> r;
     const bool has_quat = std::any_of(op.inputs.begin(), op.inputs.end(), [](auto& i) { return i.second == kind::quat; }) ||
                           std::any_of(op.outputs.begin(), op.outputs.end(), [](auto& o) { return o.second == kind::quat; });
-    if (has_quat) r.push_back({{"hamilton", "scalar_last", "active"}, n / 4});
-    if (op.depends_on_product && op.depends_on_sense) r.push_back({{"shuster", "scalar_last", "passive"}, n / 4});
+    if (binary32 != 2) {
+        r.push_back({convention_spec{}, n});
+        if (op.depends_on_product) r.push_back({{"shuster", "scalar_first", "active"}, n / 2});
+        if (op.depends_on_sense) r.push_back({{"hamilton", "scalar_first", "passive"}, n / 2});
+        if (has_quat) r.push_back({{"hamilton", "scalar_last", "active"}, n / 4});
+        if (op.depends_on_product && op.depends_on_sense) r.push_back({{"shuster", "scalar_last", "passive"}, n / 4});
+    }
+    // binary32: the conventions of the float libraries audited (Hamilton, active;
+    // scalar-first like glm, scalar-last like Bullet and gl-matrix).
+    if (binary32 >= 1) {
+        r.push_back({{"hamilton", "scalar_first", "active", "binary32"}, n});
+        if (has_quat) r.push_back({{"hamilton", "scalar_last", "active", "binary32"}, n / 4});
+    }
     return r;
 }
 
@@ -174,7 +183,7 @@ std::optional<std::string> test_line(const test_case& c, const operation_info& o
     if (op.m == metric::normwise) t["scale"] = format_hex(ev.scale);
     const double base = budget_for(op).budget;
     if (op.name == "from_matrix" && std::find(c.flags.begin(), c.flags.end(), "NonOrthogonal") != c.flags.end())
-        t["budget"] = non_orthogonal_budget(base, orthogonality_defect(c.inputs[0]));
+        t["budget"] = non_orthogonal_budget(base, orthogonality_defect(c.inputs[0]), c.conv.single());
     if (const double b = angle_aware_budget(op, base, c.inputs); b > base) {
         // An angle so large that the budget exceeds 2^53 u leaves no correct digit
         // to check: such a case says nothing and is left out.
@@ -199,9 +208,10 @@ std::string group_head(const operation_info& op, const convention_spec& conv) {
     ojson head;
     head["operation"] = op.name;
     head["convention"] = {{"product", conv.product}, {"storage", conv.storage}, {"sense", conv.sense}};
+    if (conv.single()) head["convention"]["precision"] = conv.precision;  // binary64 groups stay as they were
     head["equations"] = op.equations;
     head["metric"] = name_of(op.m);
-    head["unit"] = op.m == metric::ulp ? "ulp" : "u = 2^-53";
+    head["unit"] = op.m == metric::ulp ? (conv.single() ? "ulp of binary32" : "ulp") : (conv.single() ? "u = 2^-24" : "u = 2^-53");
     head["budget"] = b.budget;
     head["budget_derivation"] = "vectors/README.md#" + b.anchor;
     std::string h = head.dump();
@@ -219,6 +229,7 @@ std::string hex_seed(std::uint64_t seed) {
 
 std::vector<family_summary> generate(const gen_options& opt) {
     const long per_op = opt.count > 0 ? opt.count : (opt.level == 1 ? 150 : 10000);
+    const int binary32 = opt.binary32 >= 0 ? opt.binary32 : 0;  // off by default until the checker reads binary32 groups
     std::vector<family_summary> out;
     const std::vector<std::string> fams = opt.families.empty() ? families() : opt.families;
 
@@ -227,7 +238,7 @@ std::vector<family_summary> generate(const gen_options& opt) {
     for (const auto& fam : fams)
         for (const auto& op : operations())
             if (op.family == fam)
-                for (const auto& [conv, n] : conventions_of(op, per_op)) expected_total += (7 * n) / (4 * opt.shard_count);
+                for (const auto& [conv, n] : conventions_of(op, per_op, binary32)) expected_total += (7 * n) / (4 * opt.shard_count);
 
     for (const auto& fam : fams) {
         family_summary sum;
@@ -249,7 +260,7 @@ std::vector<family_summary> generate(const gen_options& opt) {
         bool first_group = true;
         for (const auto& op : operations()) {
             if (op.family != fam) continue;
-            for (const auto& [conv, n] : conventions_of(op, per_op)) {
+            for (const auto& [conv, n] : conventions_of(op, per_op, binary32)) {
                 const std::uint64_t seed = opt.seed ^ fnv1a64(op.name + "|" + conv.str());
                 const std::vector<test_case> cases = build_cases(op, conv, seed, n, true);
                 f << (first_group ? "" : ",\n") << group_head(op, conv);
@@ -318,10 +329,12 @@ std::vector<std::string> write_case_file(const std::filesystem::path& file, cons
         std::set<std::string> seen;
         bool first_test = true;
         for (const std::size_t i : groups[g].second) {
-            const evaluation ev = evaluate(cases[i]);
-            const std::string id = test_id(canonical_content(cases[i], op));
+            test_case tc = cases[i];
+            infer_ambiguity(tc);
+            const evaluation ev = evaluate(tc);
+            const std::string id = test_id(canonical_content(tc, op));
             std::optional<std::string> line;
-            if (ev.certified) line = test_line(cases[i], op, ev);
+            if (ev.certified) line = test_line(tc, op, ev);
             if (!line) {
                 ++left_out;
                 continue;

@@ -22,6 +22,9 @@ struct gen_options {
     std::string commit = "unknown";      ///< the generator's commit, recorded in the provenance
     std::filesystem::path out_dir;
     std::vector<std::string> families;   ///< empty: all
+    /// Also the binary32 groups (vectors/README.md, "binary32"): -1 the level's
+    /// default (level 1 yes, level 2 no), 0 no, 1 yes, 2 binary32 only.
+    int binary32 = -1;
     std::function<void(long done, long total)> progress;  ///< called as cases are evaluated
 };
 
