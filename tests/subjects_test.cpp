@@ -104,7 +104,9 @@ TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
         ASSERT_NE(s, nullptr);
         EXPECT_EQ(s->name(), n);
         const bool last = std::find(scalar_last.begin(), scalar_last.end(), n) != scalar_last.end();
-        EXPECT_EQ(s->convention(), (convention_spec{"hamilton", last ? "scalar_last" : "scalar_first", "active"})) << n;
+        // Bullet's default build computes in float: it declares (and is judged by) binary32.
+        const std::string precision = n == "bullet-float" ? "binary32" : "binary64";
+        EXPECT_EQ(s->convention(), (convention_spec{"hamilton", last ? "scalar_last" : "scalar_first", "active", precision})) << n;
     }
     EXPECT_EQ(make_builtin_subject("reference-double")->version(), "quatref reference at double");
     EXPECT_EQ(make_builtin_subject("naive")->version(), "textbook formulas");

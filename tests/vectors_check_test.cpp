@@ -280,7 +280,7 @@ TEST(CheckAccurateProduct, CorrectlyRoundedWhereverTheTheoremApplies) {
     long components = 0, in_range = 0, in_range_right = 0;
     for (const auto& g : doc["groups"]) {
         if (g["operation"] != "product" || g["convention"]["product"] != "hamilton" ||
-            g["convention"]["storage"] != "scalar_first")
+            g["convention"]["storage"] != "scalar_first" || g["convention"].value("precision", "binary64") != "binary64")
             continue;
         for (const auto& t : g["tests"]) {
             if (t["result"] != "valid") continue;

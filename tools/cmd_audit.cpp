@@ -85,7 +85,8 @@ audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit
                     l["name"].get<std::string>().c_str(), l["version"].get<std::string>().c_str(),
                     (l["fingerprint"]["convention"]["product"].get<std::string>() + "/" +
                      l["fingerprint"]["convention"]["sense"].get<std::string>() + "/" +
-                     l["fingerprint"]["convention"]["storage"].get<std::string>()).c_str(),
+                     l["fingerprint"]["convention"]["storage"].get<std::string>() +
+                     (l["fingerprint"]["convention"]["precision"] == "binary32" ? "/binary32" : "")).c_str(),
                     l["fingerprint"]["consistent"].get<bool>() ? "" : " (INCONSISTENT)", available, run, failed,
                     l["properties"]["passed"].get<long>(), l["properties"]["failed"].get<long>(), l["findings"].size());
     }

@@ -59,6 +59,12 @@ int cmd_gen(int argc, char** argv) {
             for (const auto& k : vec::families()) known |= k == f;
             if (!known) throw usage_error("unknown family '" + f + "'");
             opt.families.push_back(f);
+        } else if (a == "--precision") {
+            const std::string v = option_value(argc, argv, i);
+            if (v == "binary64") opt.binary32 = 0;
+            else if (v == "binary32") opt.binary32 = 2;
+            else if (v == "all") opt.binary32 = 1;
+            else throw usage_error("--precision must be binary64, binary32 or all");
         } else if (a == "--commit") {
             opt.commit = option_value(argc, argv, i);
             commit_given = true;

@@ -43,7 +43,7 @@ json error_value(double e) {
     return e;
 }
 json convention_json(const vec::convention_spec& c) {
-    return {{"product", c.product}, {"sense", c.sense}, {"storage", c.storage}};
+    return {{"product", c.product}, {"sense", c.sense}, {"storage", c.storage}, {"precision", c.precision}};
 }
 
 constexpr double kPi = 3.14159265358979323846;
@@ -172,7 +172,9 @@ std::vector<library> known_libraries(const std::filesystem::path& src) {
     else if (!std::filesystem::exists(js + "/node_modules/three") || !std::filesystem::exists(js + "/node_modules/gl-matrix"))
         js_missing = js + "/node_modules missing (tools/adapters/js/setup)";
     out.push_back({"threejs", "protocol", "node " + js + "/threejs_adapter.mjs", wire_last, js_missing});
-    out.push_back({"glmatrix-float32", "protocol", "node " + js + "/glmatrix_adapter.mjs --array-type float32", wire_last, js_missing});
+    vec::convention_spec wire_last_float = wire_last;
+    wire_last_float.precision = "binary32";  // Float32Array storage: every result is a float
+    out.push_back({"glmatrix-float32", "protocol", "node " + js + "/glmatrix_adapter.mjs --array-type float32", wire_last_float, js_missing});
     out.push_back({"glmatrix-array", "protocol", "node " + js + "/glmatrix_adapter.mjs --array-type array", wire_last, js_missing});
     return out;
 }
@@ -418,7 +420,14 @@ json audit_library(const library& lib, const audit_options& o) {
     prop::run_options po;
     po.level = o.props_level;
     po.seed = 1;
-    const auto laws = prop::run_on_subject(s, po);
+    // The laws' generators draw doubles and their tolerances are in binary64's u:
+    // a float library would fail them by its format alone. Until laws for
+    // binary32 exist, they are skipped for it, and the report says why.
+    std::vector<prop::law_result> laws = fp.convention.single() ? std::vector<prop::law_result>{} : prop::run_on_subject(s, po);
+    if (fp.convention.single())
+        for (const auto& l : prop::catalogue())
+            laws.push_back({l.name, l.group, prop::law_result::status::skipped, 0,
+                            "binary32 library: the laws are stated for binary64 inputs and tolerances", 0});
     json lj = json::array();
     long passed = 0, failed = 0, skipped = 0;
     for (const auto& l : laws) {

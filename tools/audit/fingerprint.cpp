@@ -150,6 +150,34 @@ fingerprint probe(vec::subject& s, vec::subject* raw, const vec::convention_spec
         if (asked && !ok) problem("the adapter's canonical identity does not act as the identity: " + ev);
     }
 
+    // Precision: float inputs (exact in both formats) whose exact results need
+    // about 48 bits; a double library answers with ~53-bit numbers, a float one
+    // with numbers that are floats (a double result is a float by chance with
+    // probability about 2^-29 per component).
+    {
+        const std::vector<double> a = {0.300000011920928955078125, 0.4000000059604644775390625, 0.5, 0.699999988079071044921875};
+        const std::vector<double> b = {0.100000001490116119384765625, 0.699999988079071044921875, 0.20000000298023223876953125, 0.5};
+        const std::vector<double> v = {0.100000001490116119384765625, 0.20000000298023223876953125, 0.699999988079071044921875};
+        std::optional<values> r;
+        std::string what;
+        if ((r = ask(s, "product", {a, b}))) what = "product(a, b)";
+        else if ((r = ask(s, "rotate", {a, v}))) what = "rotate(a, v)";
+        else if ((r = ask(s, "to_matrix", {a}))) what = "to_matrix(a)";
+        else if ((r = ask(s, "from_axis_angle", {v, {a[0]}}))) what = "from_axis_angle(v, a0)";
+        if (!r) {
+            f.traits.push_back({"precision", "n/a", "none of product, rotate, to_matrix, from_axis_angle answered"});
+        } else {
+            bool all_float = true;
+            for (const auto& o : *r)
+                for (double x : o) all_float = all_float && std::isfinite(x) && static_cast<double>(static_cast<float>(x)) == x;
+            const std::string p = all_float ? "binary32" : "binary64";
+            f.traits.push_back({"precision", p, what + " with float inputs = " + show_answer(r) +
+                                                    (all_float ? ": every component is a float" : ": not all components are floats")});
+            f.convention.precision = p;
+            if (p != declared.precision) problem("precision probed " + p + ", declared " + declared.precision);
+        }
+    }
+
     // Product.
     trait pt = product_trait(s);
     if (pt.value == "hamilton" || pt.value == "shuster") {

@@ -68,10 +68,12 @@
 #define QUATREF_BULLET_NS quatref_bullet_float
 #define QUATREF_BULLET_NAME "bullet-float"
 #define QUATREF_BULLET_FACTORY make_bullet_float_subject
+#define QUATREF_BULLET_PRECISION "binary32"
 #else
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "bullet must be compiled with BT_USE_DOUBLE_PRECISION (tools/CMakeLists.txt)"
 #endif
+#define QUATREF_BULLET_PRECISION "binary64"
 #define QUATREF_BULLET_NS quatref_bullet_double
 #define QUATREF_BULLET_NAME "bullet"
 #define QUATREF_BULLET_FACTORY make_bullet_subject
@@ -114,7 +116,7 @@ struct bullet_adapter {
         return "Bullet " + std::to_string(BT_BULLET_VERSION / 100) + "." + std::to_string(BT_BULLET_VERSION % 100) +
                " LinearMath btQuaternion, btScalar = " + (sizeof(btScalar) == sizeof(double) ? "double" : "float");
     }
-    static convention_spec convention() { return {"hamilton", "scalar_last", "active"}; }
+    static convention_spec convention() { return {"hamilton", "scalar_last", "active", QUATREF_BULLET_PRECISION}; }
 
     static quat_d add(const quat_d& a, const quat_d& b) { return out(in(a) + in(b)); }
     static quat_d subtract(const quat_d& a, const quat_d& b) { return out(in(a) - in(b)); }

@@ -17,7 +17,6 @@ namespace {
 
 using json = nlohmann::json;
 using mp = quatref::ref::mpfr_real_t<40>;  // measuring errors of doubles needs ~110 bits; 136 here
-const mp u_mp = mp(1) / pow(mp(2), 53);
 
 [[noreturn]] void bad(const std::string& file, const std::string& id, const std::string& what) {
     throw vector_file_error(file + (id.empty() ? "" : ": test " + id) + ": " + what);
@@ -95,18 +94,29 @@ std::vector<std::vector<mp>> parse_exact(const std::vector<std::vector<std::stri
     return v;
 }
 
-mp ulp_mp(const mp& x, double rounded) {
-    if (x == 0) return mp(ulp_of(0.0));
-    double u = ulp_of(rounded);
+/// The spacing of binary32 numbers around |x| (a float held as a double):
+/// 2^(e-23) for |x| in [2^e, 2^(e+1)), at least float's 2^-149.
+double ulp_of_binary32(double x) {
+    if (!std::isfinite(x)) return std::ldexp(1.0, 104);  // FLT_MAX's spacing
+    if (x == 0) return std::ldexp(1.0, -149);
+    return std::ldexp(1.0, std::max(std::ilogb(x) - 23, -149));
+}
+
+mp ulp_mp(const mp& x, double rounded, bool single) {
+    const double tiny = single ? ulp_of_binary32(0.0) : ulp_of(0.0);
+    if (x == 0) return mp(tiny);
+    double u = single ? ulp_of_binary32(rounded) : ulp_of(rounded);
     // x just below a power of two may round up to it: its own spacing is half.
     if (std::isfinite(rounded) && abs(x) < mp(std::abs(rounded)) && std::abs(rounded) == std::ldexp(1.0, std::ilogb(rounded)))
         u /= 2;
-    return mp(std::max(u, ulp_of(0.0)));
+    return mp(std::max(u, tiny));
 }
 
 /// The error of `got` against the exact answer, in the metric's unit.
 double measure(metric m, const values& got, const std::vector<std::vector<mp>>& exact, const values& rounded,
-               double scale) {
+               double scale, bool single) {
+    // The unit roundoff of the group's format: errors are in its u (or ulps).
+    const mp u_mp = single ? mp(1) / pow(mp(2), 24) : mp(1) / pow(mp(2), 53);
     mp worst(0);
     for (const auto& g : got)
         for (double x : g)
@@ -129,7 +139,7 @@ double measure(metric m, const values& got, const std::vector<std::vector<mp>>& 
     for (std::size_t o = 0; o < got.size(); ++o)
         for (std::size_t i = 0; i < got[o].size(); ++i) {
             const mp diff = abs(mp(mp(got[o][i]) - exact[o][i]));
-            const mp e = m == metric::ulp ? diff / ulp_mp(exact[o][i], rounded[o][i]) : diff / (u_mp * mp(scale));
+            const mp e = m == metric::ulp ? diff / ulp_mp(exact[o][i], rounded[o][i], single) : diff / (u_mp * mp(scale));
             worst = std::max(worst, e);
         }
     return static_cast<double>(worst);
@@ -154,6 +164,7 @@ long component_count(const values& v) {
 }
 
 bool matches(const operation_info& op, const convention_spec& group, const convention_spec& subj) {
+    if (group.precision != subj.precision) return false;  // a float library is judged by binary32 vectors only
     if (op.depends_on_product && group.product != subj.product) return false;
     if (op.depends_on_sense && group.sense != subj.sense) return false;
     return group.storage == subj.storage;
@@ -247,8 +258,13 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                 bad(file, "", e.what());
             }
             const json& cj = field(g, "convention", file, "");
-            const convention_spec conv{str_field(cj, "product", file, ""), str_field(cj, "storage", file, ""),
-                                       str_field(cj, "sense", file, "")};
+            convention_spec conv{str_field(cj, "product", file, ""), str_field(cj, "storage", file, ""),
+                                 str_field(cj, "sense", file, "")};
+            if (cj.contains("precision")) {  // optional: binary64 when absent
+                conv.precision = str_field(cj, "precision", file, "");
+                if (conv.precision != "binary64" && conv.precision != "binary32")
+                    bad(file, "", "group " + opname + ": precision must be binary64 or binary32");
+            }
             if (str_field(g, "metric", file, "") != name_of(op->m))
                 bad(file, "", "group " + opname + ": metric must be " + name_of(op->m));
             const json& bj = field(g, "budget", file, "");
@@ -343,7 +359,7 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                         err = INFINITY;
                         bool first = true;
                         for (const auto& [rounded, exact_value] : answers) {
-                            const double e = measure(op->m, cr.outputs, exact_value, rounded, scale);
+                            const double e = measure(op->m, cr.outputs, exact_value, rounded, scale, conv.single());
                             const long n = correctly_rounded_components(op->m, cr.outputs, rounded);
                             if (first || e < err || (e == err && n > rounded_right)) err = e, rounded_right = n;
                             first = false;
@@ -400,7 +416,8 @@ std::string report_json(const check_report& r) {
     nlohmann::ordered_json j;
     j["subject"] = r.subject;
     j["version"] = r.version;
-    j["convention"] = {{"product", r.convention.product}, {"storage", r.convention.storage}, {"sense", r.convention.sense}};
+    j["convention"] = {{"product", r.convention.product}, {"storage", r.convention.storage}, {"sense", r.convention.sense},
+                       {"precision", r.convention.precision}};
     j["tests_run"] = r.run();
     j["tests_failed"] = r.failed();
     j["tests_skipped_convention"] = r.tests_skipped_convention;

@@ -187,7 +187,7 @@ std::optional<std::string> test_line(const test_case& c, const operation_info& o
     if (const double b = angle_aware_budget(op, base, c.inputs); b > base) {
         // An angle so large that the budget exceeds 2^53 u leaves no correct digit
         // to check: such a case says nothing and is left out.
-        if (!(b <= 0x1p53)) return std::nullopt;
+        if (!(b <= (c.conv.single() ? 0x1p24 : 0x1p53))) return std::nullopt;
         t["budget"] = b;
     }
     return t.dump();
@@ -229,7 +229,7 @@ std::string hex_seed(std::uint64_t seed) {
 
 std::vector<family_summary> generate(const gen_options& opt) {
     const long per_op = opt.count > 0 ? opt.count : (opt.level == 1 ? 150 : 10000);
-    const int binary32 = opt.binary32 >= 0 ? opt.binary32 : 0;  // off by default until the checker reads binary32 groups
+    const int binary32 = opt.binary32 >= 0 ? opt.binary32 : (opt.level == 1 ? 1 : 0);
     std::vector<family_summary> out;
     const std::vector<std::string> fams = opt.families.empty() ? families() : opt.families;
 
@@ -281,7 +281,7 @@ std::vector<family_summary> generate(const gen_options& opt) {
                     const std::optional<std::string> line = test_line(c, op, ev);
                     if (!line) {
                         ++sum.uncertified;
-                        ++sum.uncertified_reasons[op.name + ": too ill-conditioned for any correct digit in double"];
+                        ++sum.uncertified_reasons[op.name + (conv.single() ? ": too ill-conditioned for any correct digit in float" : ": too ill-conditioned for any correct digit in double")];
                         continue;
                     }
                     f << (first_test ? "" : ",\n") << "   " << *line;
