@@ -40,7 +40,7 @@ TEST_P(Findings, EveryRecordedFindingReproduces) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Audit, Findings,
-                         ::testing::Values("eigen", "glm", "boost-math", "ceres", "kdl", "bullet", "bullet-float", "tf2",
+                         ::testing::Values("eigen", "glm", "glm-float", "boost-math", "ceres", "kdl", "bullet", "bullet-float", "tf2",
                                            "scipy", "threejs", "glmatrix-float32", "glmatrix-array"),
                          [](const auto& info) {
                              std::string n = info.param;

@@ -78,6 +78,7 @@ TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
 #endif
 #ifdef QUATREF_SUBJECT_GLM
     expected.push_back("glm");  // built where glm was found
+    expected.push_back("glm-float");
 #endif
     // The audit's in-process adapters, each where its library was found; the
     // (x, y, z, w) APIs declare scalar-last storage.
@@ -105,7 +106,7 @@ TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
         EXPECT_EQ(s->name(), n);
         const bool last = std::find(scalar_last.begin(), scalar_last.end(), n) != scalar_last.end();
         // Bullet's default build computes in float: it declares (and is judged by) binary32.
-        const std::string precision = n == "bullet-float" ? "binary32" : "binary64";
+        const std::string precision = n == "bullet-float" || n == "glm-float" ? "binary32" : "binary64";
         EXPECT_EQ(s->convention(), (convention_spec{"hamilton", last ? "scalar_last" : "scalar_first", "active", precision})) << n;
     }
     EXPECT_EQ(make_builtin_subject("reference-double")->version(), "quatref reference at double");

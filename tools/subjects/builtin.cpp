@@ -23,6 +23,7 @@ const entry kBuiltins[] = {
 #endif
 #ifdef QUATREF_SUBJECT_GLM
     {"glm", &make_glm_subject},
+    {"glm-float", &make_glm_float_subject},
 #endif
 #ifdef QUATREF_SUBJECT_BOOST_MATH
     {"boost-math", &make_boost_math_subject},

@@ -92,6 +92,8 @@ std::unique_ptr<subject> make_eigen_subject();
 #ifdef QUATREF_SUBJECT_GLM
 /// glm 0.9.9's dquat, in glm.cpp (built only where glm is found).
 std::unique_ptr<subject> make_glm_subject();
+/// glm 0.9.9's default quat (float), glm.cpp compiled again by glm_float.cpp.
+std::unique_ptr<subject> make_glm_float_subject();
 #endif
 #ifdef QUATREF_SUBJECT_BOOST_MATH
 /// Boost.Math's quaternion<double>, in boost_math.cpp (built only where its header is found).

@@ -37,21 +37,49 @@
 
 #include <string>
 
+// Compiled twice: here for glm::dquat ("glm"), and by glm_float.cpp with
+// QUATREF_GLM_FLOAT for glm's default glm::quat of float ("glm-float"):
+// inputs converted to float, float results back to double (exactly).
+#ifdef QUATREF_GLM_FLOAT
+#define QUATREF_GLM_QUAT glm::quat
+#define QUATREF_GLM_VEC3 glm::vec3
+#define QUATREF_GLM_MAT3 glm::mat3
+#define QUATREF_GLM_SCALAR float
+#define QUATREF_GLM_NAME "glm-float"
+#define QUATREF_GLM_TYPE " quat (float)"
+#define QUATREF_GLM_PRECISION "binary32"
+#define QUATREF_GLM_FACTORY make_glm_float_subject
+#else
+#define QUATREF_GLM_QUAT glm::dquat
+#define QUATREF_GLM_VEC3 glm::dvec3
+#define QUATREF_GLM_MAT3 glm::dmat3
+#define QUATREF_GLM_SCALAR double
+#define QUATREF_GLM_NAME "glm"
+#define QUATREF_GLM_TYPE " dquat"
+#define QUATREF_GLM_PRECISION "binary64"
+#define QUATREF_GLM_FACTORY make_glm_subject
+#endif
+
 namespace quatref::vec {
 
 namespace {
 
-glm::dquat in(const quat_d& q) { return glm::dquat(q.w, q.x, q.y, q.z); }
-glm::dvec3 in(const vec3_d& v) { return glm::dvec3(v.x, v.y, v.z); }
-glm::dmat3 in(const mat3_d& m) {
-    glm::dmat3 r;
+using S = QUATREF_GLM_SCALAR;
+using Q = QUATREF_GLM_QUAT;
+using V = QUATREF_GLM_VEC3;
+using M = QUATREF_GLM_MAT3;
+
+Q in(const quat_d& q) { return Q(static_cast<S>(q.w), static_cast<S>(q.x), static_cast<S>(q.y), static_cast<S>(q.z)); }
+V in(const vec3_d& v) { return V(static_cast<S>(v.x), static_cast<S>(v.y), static_cast<S>(v.z)); }
+M in(const mat3_d& m) {
+    M r;
     for (int row = 0; row < 3; ++row)
-        for (int col = 0; col < 3; ++col) r[col][row] = m.m[row][col];
+        for (int col = 0; col < 3; ++col) r[col][row] = static_cast<S>(m.m[row][col]);
     return r;
 }
-quat_d out(const glm::dquat& q) { return {q.w, q.x, q.y, q.z}; }
-vec3_d out(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
-mat3_d out(const glm::dmat3& m) {
+quat_d out(const Q& q) { return {q.w, q.x, q.y, q.z}; }
+vec3_d out(const V& v) { return {v.x, v.y, v.z}; }
+mat3_d out(const M& m) {
     mat3_d r;
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col) r.m[row][col] = m[col][row];
@@ -59,34 +87,34 @@ mat3_d out(const glm::dmat3& m) {
 }
 
 struct glm_adapter {
-    static constexpr const char* name = "glm";
+    static constexpr const char* name = QUATREF_GLM_NAME;
     static std::string version() {
         return "glm " + std::to_string(GLM_VERSION_MAJOR) + "." + std::to_string(GLM_VERSION_MINOR) + "." +
-               std::to_string(GLM_VERSION_PATCH) + "." + std::to_string(GLM_VERSION_REVISION) + " dquat";
+               std::to_string(GLM_VERSION_PATCH) + "." + std::to_string(GLM_VERSION_REVISION) + QUATREF_GLM_TYPE;
     }
-    static convention_spec convention() { return {"hamilton", "scalar_first", "active"}; }
+    static convention_spec convention() { return {"hamilton", "scalar_first", "active", QUATREF_GLM_PRECISION}; }
 
     static quat_d add(const quat_d& a, const quat_d& b) { return out(in(a) + in(b)); }
     static quat_d subtract(const quat_d& a, const quat_d& b) { return out(in(a) - in(b)); }
-    static quat_d scale(double s, const quat_d& a) { return out(s * in(a)); }
+    static quat_d scale(double s, const quat_d& a) { return out(static_cast<S>(s) * in(a)); }
     static quat_d product(const quat_d& a, const quat_d& b) { return out(in(a) * in(b)); }
     static quat_d conjugate(const quat_d& a) { return out(glm::conjugate(in(a))); }
     static quat_d inverse(const quat_d& a) { return out(glm::inverse(in(a))); }
     static double norm(const quat_d& a) { return glm::length(in(a)); }
     static double squared_norm(const quat_d& a) { return glm::dot(in(a), in(a)); }
     static quat_d normalize(const quat_d& a) { return out(glm::normalize(in(a))); }
-    static quat_d from_axis_angle(const vec3_d& axis, double angle) { return out(glm::angleAxis(angle, in(axis))); }
+    static quat_d from_axis_angle(const vec3_d& axis, double angle) { return out(glm::angleAxis(static_cast<S>(angle), in(axis))); }
     static axis_angle_d to_axis_angle(const quat_d& q) { return {out(glm::axis(in(q))), glm::angle(in(q))}; }
     static vec3_d rotate(const quat_d& q, const vec3_d& v) { return out(in(q) * in(v)); }
     static mat3_d to_matrix(const quat_d& q) { return out(glm::mat3_cast(in(q))); }
     static quat_d from_matrix(const mat3_d& m) { return out(glm::quat_cast(in(m))); }
     static quat_d exp(const quat_d& a) { return out(glm::exp(in(a))); }
     static quat_d log(const quat_d& a) { return out(glm::log(in(a))); }
-    static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(glm::slerp(in(a), in(b), t)); }
+    static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(glm::slerp(in(a), in(b), static_cast<S>(t))); }
 };
 
 }  // namespace
 
-std::unique_ptr<subject> make_glm_subject() { return make_static_subject<glm_adapter>(); }
+std::unique_ptr<subject> QUATREF_GLM_FACTORY() { return make_static_subject<glm_adapter>(); }
 
 }  // namespace quatref::vec
