@@ -52,4 +52,11 @@ PY
 touch "$out/file"
 "$quatref" audit --exec "/usr/bin/python3 $src/tools/adapters/python_example.py" --out "$out/file/sub" >/dev/null 2>"$out/err"; s=$?
 [ $s -eq 2 ] && grep -q "cannot create the folder" "$out/err" || fail "unwritable output: exit $s, $(cat "$out/err")"
+# A stored report renders again from its JSON alone; a file that is not a report is refused.
+"$quatref" audit --render "$out/r/audit.json" --out "$out/rr" >/dev/null 2>"$out/err" || fail "--render: $(cat "$out/err")"
+cmp -s "$out/r/audit.md" "$out/rr/audit.md" || fail "--render made a different audit.md from the same JSON"
+grep -q '<svg class="plot"' "$out/rr/audit.html" || fail "--render drew no plot"
+echo '{"format": "something-else"}' > "$out/bad.json"
+"$quatref" audit --render "$out/bad.json" --out "$out/rb" >/dev/null 2>"$out/err"; s=$?
+[ $s -eq 2 ] && grep -q "quatref-audit/1" "$out/err" || fail "--render of a non-report: exit $s, $(cat "$out/err")"
 echo "audit CLI: all checks passed"

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace quatref::cli {
@@ -44,7 +45,12 @@ audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit
     report["format"] = "quatref-audit/1";
     report["generated"] = utc_date();
     report["quatref_version"] = std::string("quatref ") + QUATREF_VERSION_STRING;
-    report["vectors"] = {{"path", o.vectors.string()}, {"level", 1}, {"format", "quatref-vectors/1"}};
+    // The vectors' path relative to the source tree when inside it (a committed
+    // report must not name the machine it was made on).
+    std::string vpath = o.vectors.string();
+    const std::string src = std::string(QUATREF_SOURCE_DIR) + "/";
+    if (vpath.rfind(src, 0) == 0) vpath = vpath.substr(src.size());
+    report["vectors"] = {{"path", vpath}, {"level", 1}, {"format", "quatref-vectors/1"}};
     audit::json libs = audit::json::array();
     long unconfirmed = 0;
     for (const auto& l : todo) {
@@ -69,7 +75,7 @@ audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit
     report["summary"] = audit::summary_rows(libs);
     std::filesystem::remove_all(o.work_dir, ec);
     try {
-        vec::write_file_atomically(dir / "audit.json", report.dump(1) + "\n");
+        vec::write_file_atomically(dir / "audit.json", report.dump() + "\n");
         const nlohmann::json plain = nlohmann::json::parse(report.dump());
         vec::write_file_atomically(dir / "audit.md", audit::render_markdown(plain));
         vec::write_file_atomically(dir / "audit.html", audit::render_html(plain));
@@ -95,6 +101,7 @@ audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit
 
 int cmd_audit(int argc, char** argv) {
     std::string lib_name, exec, convention, out = "quatref-audit";
+    std::string render;
     bool all = false, list = false;
     audit::audit_options o;
     o.vectors = default_vectors_dir();
@@ -107,6 +114,7 @@ int cmd_audit(int argc, char** argv) {
         else if (a == "--all") all = true;
         else if (a == "--list") list = true;
         else if (a == "--shrink") o.shrink = true;
+        else if (a == "--render") render = option_value(argc, argv, i);
         else if (a == "--out") out = option_value(argc, argv, i);
         else if (a == "--vectors") o.vectors = option_value(argc, argv, i);
         else if (a == "--findings") o.findings_dir = option_value(argc, argv, i);
@@ -119,6 +127,22 @@ int cmd_audit(int argc, char** argv) {
             o.timeout = static_cast<double>(parse_long(a, option_value(argc, argv, i)));
             if (o.timeout <= 0) throw usage_error("--timeout must be positive (seconds)");
         } else throw usage_error("unknown option " + a);
+    }
+    if (!render.empty()) {
+        // A stored report rendered again (a committed report keeps only its JSON and Markdown).
+        try {
+            std::ifstream in(render);
+            if (!in) throw std::runtime_error(render + ": cannot be read");
+            const nlohmann::json doc = nlohmann::json::parse(in);
+            std::filesystem::create_directories(out);
+            vec::write_file_atomically(std::filesystem::path(out) / "audit.md", audit::render_markdown(doc));
+            vec::write_file_atomically(std::filesystem::path(out) / "audit.html", audit::render_html(doc));
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "quatref audit: --render %s: %s\n", render.c_str(), e.what());
+            return 2;
+        }
+        std::printf("rendered %s into %s/audit.md and audit.html\n", render.c_str(), out.c_str());
+        return 0;
     }
     const auto known = audit::known_libraries(QUATREF_SOURCE_DIR);
     if (list) {

@@ -56,6 +56,7 @@ constexpr const char* usage =
     "\n"
     "  audit (--lib NAME | --exec 'COMMAND' [--convention SPEC] | --all | --list)\n"
     "        [--out DIR] [--vectors PATH] [--level 1|2] [--shrink] [--timeout S]\n"
+    "        | audit --render REPORT.json [--out DIR]\n"
     "      audit third-party libraries (tools/audit/README.md): probe each one's\n"
     "      conventions, check it on the vectors of the probed convention, run the\n"
     "      laws, reproduce its recorded findings (tools/audit/findings/), and write\n"

@@ -386,7 +386,8 @@ json audit_library(const library& lib, const audit_options& o) {
         json oj;
         oj["operation"] = op.name;
         oj["available"] = true;
-        oj["unit"] = all->unit;
+        // binary32 libraries are measured in float's u and ulp: "u32", "ulp32".
+        oj["unit"] = fp.convention.single() ? all->unit + "32" : all->unit;
         oj["budget"] = all->budget;
         oj["run"] = all->run;
         oj["passed"] = all->passed;
