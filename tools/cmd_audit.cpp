@@ -50,7 +50,10 @@ audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit
     std::string vpath = o.vectors.string();
     const std::string src = std::string(QUATREF_SOURCE_DIR) + "/";
     if (vpath.rfind(src, 0) == 0) vpath = vpath.substr(src.size());
-    report["vectors"] = {{"path", vpath}, {"level", 1}, {"format", "quatref-vectors/1"}};
+    report["vectors"] = o.level2_count > 0
+                            ? audit::json{{"path", nullptr}, {"level", 2}, {"format", "quatref-vectors/1"},
+                                          {"count_per_operation", o.level2_count}, {"seed", o.level2_seed}}
+                            : audit::json{{"path", vpath}, {"level", 1}, {"format", "quatref-vectors/1"}};
     audit::json libs = audit::json::array();
     long unconfirmed = 0;
     for (const auto& l : todo) {
@@ -122,7 +125,12 @@ int cmd_audit(int argc, char** argv) {
             const long l = parse_long(a, option_value(argc, argv, i));
             if (l != 1 && l != 2) throw usage_error("--level must be 1 or 2");
             o.props_level = static_cast<int>(l);
-            if (l == 2) o.shrink = true;
+            if (l == 2) o.shrink = true, o.level2_count = o.level2_count ? o.level2_count : 1000000;
+        } else if (a == "--count") {
+            o.level2_count = parse_long(a, option_value(argc, argv, i));
+            if (o.level2_count <= 0) throw usage_error("--count must be positive");
+        } else if (a == "--seed") {
+            o.level2_seed = parse_u64(a, option_value(argc, argv, i));
         } else if (a == "--timeout") {
             o.timeout = static_cast<double>(parse_long(a, option_value(argc, argv, i)));
             if (o.timeout <= 0) throw usage_error("--timeout must be positive (seconds)");

@@ -7,6 +7,7 @@
 #include <check.hpp>
 #include <exec_subject.hpp>
 #include <generate.hpp>
+#include <quatref/reference/random.hpp>
 #include <numbers.hpp>
 #include <quatref/properties/suite.hpp>
 
@@ -367,13 +368,57 @@ json audit_library(const library& lib, const audit_options& o) {
                         {"problems", fp.problems}};
 
     // The vectors of the probed convention, with every test's error and angle.
+    // Samples for the plots: every test at level 1; at level 2 a reservoir of
+    // kMaxSamples per operation (SplitMix64, seed 1: the same report every run),
+    // the worst always kept.
+    constexpr std::size_t kMaxSamples = 5000;
     std::map<std::string, std::vector<sample>> samples;
+    std::map<std::string, long> seen;
+    std::map<std::string, sample> worst_sample;
+    quatref::ref::splitmix64 pick(1);
     std::map<std::string, vec::values> failing_inputs;  // test id -> canonical inputs, for shrinking
-    const vec::check_report rep = vec::run_check(s, vec::vector_files(o.vectors), [&](const vec::test_observation& t) {
+    std::map<std::string, long> failing_kept;
+    const auto observe = [&](const vec::test_observation& t) {
         angle_pair a;
-        if (t.measured && input_angle(*t.op, *t.inputs, a)) samples[t.op->name].push_back({a.angle, a.pi_minus, t.error, t.id});
-        if (!t.passed && o.shrink) failing_inputs[t.id] = *t.inputs;
-    });
+        if (t.measured && input_angle(*t.op, *t.inputs, a)) {
+            const sample x{a.angle, a.pi_minus, t.error, t.id};
+            auto& v = samples[t.op->name];
+            const long n = ++seen[t.op->name];
+            if (v.size() < kMaxSamples) v.push_back(x);
+            else if (const auto j = pick.below(static_cast<std::uint64_t>(n)); j < kMaxSamples) v[j] = x;
+            auto w = worst_sample.find(t.op->name);
+            if (w == worst_sample.end() || !(t.error <= w->second.error)) worst_sample[t.op->name] = x;
+        }
+        if (!t.passed && o.shrink && failing_kept[t.op->name]++ < 200) failing_inputs[t.id] = *t.inputs;
+    };
+    vec::check_report rep;
+    if (o.level2_count > 0) {
+        vec::gen_options g;
+        g.level = 2;
+        g.count = o.level2_count;
+        g.seed = o.level2_seed;
+        g.only = fp.convention;
+        g.binary32 = fp.convention.single() ? 2 : 0;
+        g.commit = "level-2 audit";
+        g.out_dir = o.work_dir / "level2";
+        const long total = o.level2_count * static_cast<long>(vec::operations().size()) * 7 / 4;
+        g.shard_count = static_cast<int>(std::max(1L, total / std::max(1L, o.shard_cases)));
+        std::filesystem::create_directories(g.out_dir);
+        for (int i = 0; i < g.shard_count; ++i) {
+            g.shard_index = i;
+            std::vector<std::filesystem::path> files;
+            for (const auto& f : vec::generate(g)) files.push_back(f.file);
+            vec::merge_into(rep, vec::run_check(s, files, observe));
+            for (const auto& f : files) std::filesystem::remove(f);
+            std::fprintf(stderr, "quatref audit: %s: level 2, shard %d/%d checked\n", lib.name.c_str(), i + 1, g.shard_count);
+        }
+    } else {
+        rep = vec::run_check(s, vec::vector_files(o.vectors), observe);
+    }
+    for (auto& [op, w] : worst_sample) {  // the worst is always drawn
+        auto& v = samples[op];
+        if (std::none_of(v.begin(), v.end(), [&](const sample& x) { return x.id == w.id; })) v.push_back(w);
+    }
     json ops = json::array();
     for (const auto& op : vec::operations()) {
         const vec::cell* all = nullptr;

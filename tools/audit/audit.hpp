@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -38,6 +39,12 @@ struct audit_options {
     std::filesystem::path work_dir;      ///< scratch (the findings' vector files)
     int props_level = 1;
     bool shrink = false;                 ///< shrink the failures of each operation (shrink.hpp)
+    /// Level 2: instead of `vectors`, stream this many random cases per
+    /// operation in the library's probed convention (level-2 vectors made and
+    /// checked shard by shard, one shard on disk at a time); 0: level 1.
+    long level2_count = 0;
+    std::uint64_t level2_seed = 2;
+    long shard_cases = 40000;            ///< cases per shard (all operations together)
     double timeout = 10;
 };
 

@@ -388,6 +388,28 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
     return rep;
 }
 
+void merge_into(check_report& total, const check_report& part, std::size_t max_failures) {
+    if (total.subject.empty()) total.subject = part.subject, total.version = part.version, total.convention = part.convention;
+    total.files += part.files;
+    total.tests_seen += part.tests_seen;
+    total.tests_skipped_convention += part.tests_skipped_convention;
+    for (const auto& [key, flags] : part.cells)
+        for (const auto& [flag, c] : flags) {
+            cell& t = total.cells[key][flag];
+            const bool had = !t.errors.empty();
+            t.run += c.run, t.passed += c.passed, t.failed += c.failed, t.not_available += c.not_available;
+            t.errors.insert(t.errors.end(), c.errors.begin(), c.errors.end());
+            if (!c.errors.empty() && (!had || c.worst > t.worst)) t.worst = c.worst, t.worst_id = c.worst_id, t.worst_inputs = c.worst_inputs;
+            t.budget = std::max(t.budget, c.budget);
+            if (t.unit.empty()) t.unit = c.unit;
+            t.components += c.components, t.components_correctly_rounded += c.components_correctly_rounded;
+        }
+    std::map<std::string, std::size_t> kept;
+    for (const auto& f : total.failures) ++kept[f.what.substr(0, f.what.find(':'))];
+    for (const auto& f : part.failures)
+        if (kept[f.what.substr(0, f.what.find(':'))]++ < max_failures) total.failures.push_back(f);
+}
+
 std::string report_text(const check_report& r, bool all_flags) {
     std::ostringstream os;
     os << "subject " << r.subject << " (" << r.version << "), convention " << r.convention.str() << "\n";

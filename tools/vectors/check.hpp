@@ -79,6 +79,12 @@ std::vector<std::filesystem::path> vector_files(const std::filesystem::path& pat
 /// when every file was read).
 check_report run_check(subject& s, const std::vector<std::filesystem::path>& files, const test_observer& observe = {});
 
+/// Adds `part` (a run on more files, same subject) into `total`: counts and
+/// errors summed, worst kept, at most `max_failures` failures kept per
+/// operation key (statistics always complete). For streamed checks (the
+/// level-2 audit: one shard of vectors on disk at a time).
+void merge_into(check_report& total, const check_report& part, std::size_t max_failures = 200);
+
 /// Machine-readable forms of the report.
 std::string report_json(const check_report& r);
 std::string report_junit(const check_report& r);

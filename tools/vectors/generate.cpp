@@ -230,6 +230,17 @@ std::string hex_seed(std::uint64_t seed) {
 std::vector<family_summary> generate(const gen_options& opt) {
     const long per_op = opt.count > 0 ? opt.count : (opt.level == 1 ? 150 : 10000);
     const int binary32 = opt.binary32 >= 0 ? opt.binary32 : (opt.level == 1 ? 1 : 0);
+    // The groups of an operation: its conventions, or only opt.only's (with the
+    // full count: the convention the caller wants 10^6 tests in).
+    const auto convs = [&](const operation_info& op) {
+        if (!opt.only) return conventions_of(op, per_op, binary32);
+        std::vector<std::pair<convention_spec, long>> r;
+        convention_spec c = *opt.only;
+        if (!op.depends_on_product) c.product = "hamilton";  // groups of other operations are stated in the default
+        if (!op.depends_on_sense) c.sense = "active";
+        r.push_back({c, per_op});
+        return r;
+    };
     std::vector<family_summary> out;
     const std::vector<std::string> fams = opt.families.empty() ? families() : opt.families;
 
@@ -238,7 +249,7 @@ std::vector<family_summary> generate(const gen_options& opt) {
     for (const auto& fam : fams)
         for (const auto& op : operations())
             if (op.family == fam)
-                for (const auto& [conv, n] : conventions_of(op, per_op, binary32)) expected_total += (7 * n) / (4 * opt.shard_count);
+                for (const auto& [conv, n] : convs(op)) expected_total += (7 * n) / (4 * opt.shard_count);
 
     for (const auto& fam : fams) {
         family_summary sum;
@@ -260,7 +271,7 @@ std::vector<family_summary> generate(const gen_options& opt) {
         bool first_group = true;
         for (const auto& op : operations()) {
             if (op.family != fam) continue;
-            for (const auto& [conv, n] : conventions_of(op, per_op, binary32)) {
+            for (const auto& [conv, n] : convs(op)) {
                 const std::uint64_t seed = opt.seed ^ fnv1a64(op.name + "|" + conv.str());
                 const std::vector<test_case> cases = build_cases(op, conv, seed, n, true);
                 f << (first_group ? "" : ",\n") << group_head(op, conv);

@@ -6,8 +6,11 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "catalogue.hpp"
 
 namespace quatref::vec {
 
@@ -25,6 +28,9 @@ struct gen_options {
     /// Also the binary32 groups (vectors/README.md, "binary32"): -1 the level's
     /// default (level 1 yes, level 2 no), 0 no, 1 yes, 2 binary32 only.
     int binary32 = -1;
+    /// When set: only this convention's groups, each with `count` random cases
+    /// (the level-2 audit of one library).
+    std::optional<convention_spec> only;
     std::function<void(long done, long total)> progress;  ///< called as cases are evaluated
 };
 
