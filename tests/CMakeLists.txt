@@ -81,8 +81,13 @@ add_test(NAME cli.check_bad_vectors_exits_2
     $<TARGET_FILE:quatref_cli> ${CMAKE_CURRENT_BINARY_DIR}/bad_vectors.json)
 add_test(NAME cli.check_unknown_subject_exits_2
   COMMAND sh -c "\"$0\" check --impl nosuch; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
+# A check that reads no test of the subject's convention fails (exit 2), never
+# passes vacuously: binary32-only vectors given to a binary64 subject.
+add_test(NAME cli.check_with_no_test_of_its_convention_exits_2
+  COMMAND sh -c "\"$0\" gen --precision binary32 --family norm --out \"$1\" >/dev/null && \"$0\" check --impl fast --vectors \"$1\"/norm.json 2>\"$1\"/err; test $? -eq 2 && grep -q 'nothing was checked' \"$1\"/err"
+    $<TARGET_FILE:quatref_cli> ${CMAKE_CURRENT_BINARY_DIR}/binary32_only)
 set_tests_properties(cli.check_passes_within_budget cli.check_failure_exits_1 cli.check_bad_vectors_exits_2
-  cli.check_unknown_subject_exits_2 PROPERTIES LABELS cli)
+  cli.check_unknown_subject_exits_2 cli.check_with_no_test_of_its_convention_exits_2 PROPERTIES LABELS cli)
 add_test(NAME vectors.schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vectors_schema_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors.schema PROPERTIES LABELS vectors)
 add_test(NAME vectors.check_exec COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_exec_test.py

@@ -44,6 +44,15 @@ int cmd_check(int argc, char** argv) {
         std::fprintf(stderr, "quatref check: bad vector file: %s\n", e.what());
         return 2;
     }
+    // A check that read no test of the subject's convention would pass vacuously:
+    // it is an input error instead (the wrong --vectors, or the wrong --convention).
+    long matched = 0;
+    for (const auto& [key, cells] : rep.cells) matched += cells.at("*").run + cells.at("*").not_available;
+    if (matched == 0) {
+        std::fprintf(stderr, "quatref check: %s: no test of convention %s among %ld tests: nothing was checked\n",
+                     vectors.string().c_str(), rep.convention.str().c_str(), rep.tests_seen);
+        return 2;
+    }
     if (!quiet) std::fputs(vec::report_text(rep, all_flags).c_str(), stdout);
     if (!json_out.empty()) vec::write_file_atomically(json_out, vec::report_json(rep));
     if (!junit_out.empty()) vec::write_file_atomically(junit_out, vec::report_junit(rep));
