@@ -2,6 +2,7 @@
 // failure, 2 a usage or input error.
 #include "cli.hpp"
 
+#include <generate.hpp>
 #include <subject.hpp>
 
 #include <cstdio>
@@ -28,10 +29,11 @@ constexpr const char* usage =
     "      of the backends, each against a derived bound (reference/VERIFICATION.md)\n"
     "\n"
     "  gen [--level 1|2] [--out DIR] [--seed N] [--count N] [--shard I/N]\n"
-    "      [--family NAME]... [--commit SHA]\n"
+    "      [--family NAME]... [--commit SHA] [--precision binary64|binary32|all]\n"
     "      generate certified golden vectors (vectors/README.md): level 1 is the\n"
-    "      committed set (default --out vectors), level 2 bulk (--count random\n"
-    "      cases per operation, --shard I/N keeps every N-th case from the I-th)\n"
+    "      committed set (default --out vectors; binary64 and binary32 groups),\n"
+    "      level 2 bulk (binary64 unless --precision; --count random cases per\n"
+    "      operation, --shard I/N keeps every N-th case from the I-th)\n"
     "\n"
     "  check (--impl NAME | --exec 'COMMAND' [--convention SPEC] [--timeout S])\n"
     "        [--vectors PATH] [--json FILE] [--junit FILE] [--all-flags] [--quiet]\n"
@@ -42,7 +44,7 @@ constexpr const char* usage =
     "      budget; 1: a conformance failure; 2: a usage or vector-file error.\n"
     "      Built-in subjects: {subjects}.\n"
     "      --exec runs any program that speaks tools/PROTOCOL.md; SPEC e.g.\n"
-    "      hamilton,active,scalar_last\n"
+    "      hamilton,active,scalar_last (add binary32 for a float implementation)\n"
     "\n"
     "  props (--impl NAME | --exec 'COMMAND' [--timeout S]) [--convention SPEC]\n"
     "        [--level 1|2] [--seed N] [--cases N] [--law NAME]... | props --list\n"
@@ -65,10 +67,15 @@ constexpr const char* usage =
     "      --level 2 streams N (default 10^6) random level-2 cases per operation\n"
     "      in each library's probed convention, shard by shard, with the laws at\n"
     "      level 2; --shrink (implied by --level 2) shrinks each operation's failures to\n"
-    "      minimal inputs. --list names the libraries this build can reach.\n"
-    "      Exit 0: the report is\n"
-    "      written (library failures are its content); 1: a recorded finding no\n"
-    "      longer reproduces; 2: a usage error or a library that cannot start.\n";
+    "      minimal inputs. --list names the libraries this build can reach;\n"
+    "      --render draws a stored report's Markdown and HTML again. Exit 0: the\n"
+    "      report is written (library failures are its content); 1: a recorded\n"
+    "      finding no longer reproduces; 2: a usage error or a library that\n"
+    "      cannot start.\n"
+    "\n"
+    "  --version\n"
+    "      the tool's version, the vector format's, the generator's, the audit\n"
+    "      report's and the subject protocol's\n";
 
 /// The usage text with the built-in subjects of this build (eigen and glm
 /// only where those libraries were found).
@@ -79,6 +86,22 @@ std::string usage_text() {
     const std::string slot = "{subjects}";
     text.replace(text.find(slot), slot.size(), names);
     return text;
+}
+
+/// One command's block of the usage text (from "  NAME " to the next blank
+/// line), for `quatref NAME --help`; empty for an unknown command.
+std::string command_help(const std::string& cmd) {
+    const std::string text = usage_text(), start = "\n  " + cmd + " ";
+    const auto at = text.find(start);
+    if (at == std::string::npos) return "";
+    const auto end = text.find("\n\n", at + 1);
+    const std::size_t from = at + 3;  // past "\n  "
+    return "usage: quatref " + text.substr(from, (end == std::string::npos ? text.size() : end) - from) + "\n";
+}
+
+std::string version_text() {
+    return std::string("quatref ") + QUATREF_VERSION_STRING + " (vector format " + std::to_string(quatref::vec::format_version) +
+           ", generator " + quatref::vec::generator_version + ", audit report quatref-audit/1, subject protocol 1)\n";
 }
 
 }  // namespace
@@ -122,6 +145,17 @@ int main(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     const std::string cmd = argv[1];
+    if (cmd == "--version" || cmd == "version") {
+        std::fputs(version_text().c_str(), stdout);
+        return 0;
+    }
+    for (int i = 2; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+            const std::string h = command_help(cmd);
+            if (h.empty()) break;  // an unknown command: reported below
+            std::fputs(h.c_str(), stdout);
+            return 0;
+        }
     try {
         if (cmd == "selftest") return quatref::cli::cmd_selftest(argc - 2, argv + 2);
         if (cmd == "gen") return quatref::cli::cmd_gen(argc - 2, argv + 2);
