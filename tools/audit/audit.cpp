@@ -166,10 +166,13 @@ std::vector<library> known_libraries(const std::filesystem::path& src) {
     const vec::convention_spec wire_last{"hamilton", "scalar_last", "active"};
     const std::string py = "/usr/bin/python3", js = (src / "tools" / "adapters" / "js").string();
     library scipy{"scipy", "protocol", py + " " + (src / "tools" / "adapters" / "scipy_adapter.py").string(), wire_last, ""};
-    if (!command_succeeds(py + " -c 'import scipy.spatial.transform'")) scipy.unavailable = py + " cannot import scipy (python3-scipy)";
+    if (!std::filesystem::exists(src / "tools" / "adapters" / "scipy_adapter.py"))
+        scipy.unavailable = "no tools/adapters/scipy_adapter.py under " + src.string();
+    else if (!command_succeeds(py + " -c 'import scipy.spatial.transform'")) scipy.unavailable = py + " cannot import scipy (python3-scipy)";
     out.push_back(scipy);
     std::string js_missing;
-    if (!command_succeeds("command -v node")) js_missing = "no node (nodejs)";
+    if (!std::filesystem::exists(js + "/threejs_adapter.mjs")) js_missing = "no adapters under " + js;
+    else if (!command_succeeds("command -v node")) js_missing = "no node (nodejs)";
     else if (!std::filesystem::exists(js + "/node_modules/three") || !std::filesystem::exists(js + "/node_modules/gl-matrix"))
         js_missing = js + "/node_modules missing (tools/adapters/js/setup)";
     out.push_back({"threejs", "protocol", "node " + js + "/threejs_adapter.mjs", wire_last, js_missing});
