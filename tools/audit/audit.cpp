@@ -418,8 +418,9 @@ json audit_library(const library& lib, const audit_options& o) {
     } else {
         rep = vec::run_check(s, vec::vector_files(o.vectors), observe);
     }
-    for (auto& [op, w] : worst_sample) {  // the worst is always drawn
-        auto& v = samples[op];
+    for (const auto& entry : worst_sample) {  // the worst is always drawn
+        const sample& w = entry.second;  // (not a structured binding: clang 14 cannot capture one)
+        auto& v = samples[entry.first];
         if (std::none_of(v.begin(), v.end(), [&](const sample& x) { return x.id == w.id; })) v.push_back(w);
     }
     json ops = json::array();
