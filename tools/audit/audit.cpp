@@ -404,16 +404,36 @@ json audit_library(const library& lib, const audit_options& o) {
         g.binary32 = fp.convention.single() ? 2 : 0;
         g.commit = "level-2 audit";
         g.out_dir = o.work_dir / "level2";
-        const long total = o.level2_count * static_cast<long>(vec::operations().size()) * 7 / 4;
-        g.shard_count = static_cast<int>(std::max(1L, total / std::max(1L, o.shard_cases)));
+        // Only the families with an operation the library has (a level-1 look
+        // at which operations answer at all).
+        {
+            const vec::check_report probe_rep = vec::run_check(s, vec::vector_files(o.vectors));
+            for (const auto& fam : vec::families()) {
+                bool has = false;
+                for (const auto& op : vec::operations())
+                    for (const auto& [key, cells] : probe_rep.cells)
+                        has = has || (op.family == fam && key.rfind(op.name + " [", 0) == 0 && cells.at("*").run > 0);
+                if (has) g.families.push_back(fam);
+            }
+        }
+        // Shards by seed, not by index: shard i makes count / shards random cases
+        // with its own seed (shard 0 also the curated and structured ones), so no
+        // shard builds the whole run's cases; together they are `count` per group.
+        long ops_here = 0;
+        for (const auto& op : vec::operations())
+            ops_here += std::count(g.families.begin(), g.families.end(), op.family) ? 1 : 0;
+        const long total = o.level2_count * std::max(1L, ops_here) * 7 / 4;
+        const long shards = std::max(1L, total / std::max(1L, o.shard_cases));
+        g.count = (o.level2_count + shards - 1) / shards;
         std::filesystem::create_directories(g.out_dir);
-        for (int i = 0; i < g.shard_count; ++i) {
-            g.shard_index = i;
+        for (long i = 0; i < shards; ++i) {
+            g.seed = o.level2_seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(i + 1));
+            g.curated = i == 0;
             std::vector<std::filesystem::path> files;
             for (const auto& f : vec::generate(g)) files.push_back(f.file);
             vec::merge_into(rep, vec::run_check(s, files, observe));
             for (const auto& f : files) std::filesystem::remove(f);
-            std::fprintf(stderr, "quatref audit: %s: level 2, shard %d/%d checked\n", lib.name.c_str(), i + 1, g.shard_count);
+            std::fprintf(stderr, "quatref audit: %s: level 2, shard %ld/%ld checked\n", lib.name.c_str(), i + 1, shards);
         }
     } else {
         rep = vec::run_check(s, vec::vector_files(o.vectors), observe);

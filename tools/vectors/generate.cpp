@@ -273,7 +273,7 @@ std::vector<family_summary> generate(const gen_options& opt) {
             if (op.family != fam) continue;
             for (const auto& [conv, n] : convs(op)) {
                 const std::uint64_t seed = opt.seed ^ fnv1a64(op.name + "|" + conv.str());
-                const std::vector<test_case> cases = build_cases(op, conv, seed, n, true);
+                const std::vector<test_case> cases = build_cases(op, conv, seed, n, opt.curated);
                 f << (first_group ? "" : ",\n") << group_head(op, conv);
                 first_group = false;
                 std::set<std::string> ids;

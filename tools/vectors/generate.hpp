@@ -31,6 +31,9 @@ struct gen_options {
     /// When set: only this convention's groups, each with `count` random cases
     /// (the level-2 audit of one library).
     std::optional<convention_spec> only;
+    /// The curated and structured cases too (false: the random ones only; the
+    /// level-2 audit's later shards, which differ from the first by their seed).
+    bool curated = true;
     std::function<void(long done, long total)> progress;  ///< called as cases are evaluated
 };
 
