@@ -78,8 +78,9 @@ audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit
     report["summary"] = audit::summary_rows(libs);
     std::filesystem::remove_all(o.work_dir, ec);
     try {
-        vec::write_file_atomically(dir / "audit.json", report.dump() + "\n");
-        const nlohmann::json plain = nlohmann::json::parse(report.dump());
+        const std::string text = report.dump();  // once: the file, and the renderers' (unordered) json
+        vec::write_file_atomically(dir / "audit.json", text + "\n");
+        const nlohmann::json plain = nlohmann::json::parse(text);
         vec::write_file_atomically(dir / "audit.md", audit::render_markdown(plain));
         vec::write_file_atomically(dir / "audit.html", audit::render_html(plain));
     } catch (const std::exception& e) {

@@ -229,8 +229,7 @@ std::vector<finding_check> reproduce_findings(vec::subject& s, const vec::conven
                     bad(id, e.what());
                 }
             }
-            const std::size_t want = op->inputs[i].second == vec::kind::quat ? 4 : op->inputs[i].second == vec::kind::vec3 ? 3
-                                     : op->inputs[i].second == vec::kind::mat3 ? 9 : 1;
+            const std::size_t want = vec::size_of(op->inputs[i].second);
             if (v.size() != want) bad(id, "input " + op->inputs[i].first + " needs " + std::to_string(want) + " numbers");
             tc.inputs.push_back(v);
         }

@@ -116,7 +116,8 @@ mp ulp_mp(const mp& x, double rounded, bool single) {
 double measure(metric m, const values& got, const std::vector<std::vector<mp>>& exact, const values& rounded,
                double scale, bool single) {
     // The unit roundoff of the group's format: errors are in its u (or ulps).
-    const mp u_mp = single ? mp(1) / pow(mp(2), 24) : mp(1) / pow(mp(2), 53);
+    static const mp u53 = mp(1) / pow(mp(2), 53), u24 = mp(1) / pow(mp(2), 24);
+    const mp& u_mp = single ? u24 : u53;
     mp worst(0);
     for (const auto& g : got)
         for (double x : g)
