@@ -140,6 +140,10 @@ endif()
 # the reference at double and quatref::fast.
 quatref_add_test(properties_test LABEL property
   SOURCES properties_test.cpp LIBS quatref::properties quatref::subjects)
+# The laws for binary32 implementations: float inputs, scaled ranges, and
+# laws that still catch a float implementation outside its budget.
+quatref_add_test(properties_binary32_test LABEL property
+  SOURCES properties_binary32_test.cpp LIBS quatref::properties quatref::subjects)
 
 # The user kit (properties/kit, quatref_add_conformance_test) on quatref::fast:
 # the macro and the CMake function tested on every run, label `conformance`.

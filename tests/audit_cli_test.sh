@@ -43,7 +43,9 @@ PY
 "$quatref" audit --lib no-such-library --out "$out/x" >/dev/null 2>"$out/err"; s=$?
 [ $s -eq 2 ] && grep -q "unknown library 'no-such-library'" "$out/err" || fail "unknown library: exit $s, $(cat "$out/err")"
 "$quatref" audit --out "$out/x" >/dev/null 2>"$out/err"; s=$?
-[ $s -eq 2 ] && grep -q "exactly one of --lib NAME, --exec 'COMMAND' or --all" "$out/err" || fail "no target: exit $s"
+[ $s -eq 2 ] && grep -q "exactly one of --lib NAME (repeatable), --exec 'COMMAND' or --all" "$out/err" || fail "no target: exit $s"
+"$quatref" audit --lib fast --lib fast --out "$out/x" >/dev/null 2>"$out/err"; s=$?
+[ $s -eq 2 ] && grep -q -- "--lib fast given twice" "$out/err" || fail "--lib twice: exit $s, $(cat "$out/err")"
 "$quatref" audit --lib eigen --all >/dev/null 2>"$out/err"; s=$?
 [ $s -eq 2 ] || fail "--lib with --all: exit $s"
 "$quatref" audit --exec 'exit 3' --out "$out/x" >/dev/null 2>"$out/err"; s=$?
@@ -59,4 +61,19 @@ grep -q '<svg class="plot"' "$out/rr/audit.html" || fail "--render drew no plot"
 echo '{"format": "something-else"}' > "$out/bad.json"
 "$quatref" audit --render "$out/bad.json" --out "$out/rb" >/dev/null 2>"$out/err"; s=$?
 [ $s -eq 2 ] && grep -q "quatref-audit/1" "$out/err" || fail "--render of a non-report: exit $s, $(cat "$out/err")"
+# Level 2 with several libraries: those of one convention share each shard,
+# and a library's report is the same as when it runs alone (the shard plan
+# depends on --count and --seed only).
+if "$quatref" audit --list | grep -q "^ceres .*available$" && "$quatref" audit --list | grep -q "^kdl .*available$"; then
+    "$quatref" audit --lib kdl --lib ceres --level 2 --count 40 --out "$out/l2both" >/dev/null 2>"$out/err" || fail "level 2, two libraries: $(cat "$out/err")"
+    "$quatref" audit --lib ceres --level 2 --count 40 --out "$out/l2one" >/dev/null 2>"$out/err" || fail "level 2, one library: $(cat "$out/err")"
+    python3 - "$out/l2both/audit.json" "$out/l2one/audit.json" <<'PY' || fail "level 2: ceres's report differs when audited with kdl"
+import json, sys
+both = {l["name"]: l for l in json.load(open(sys.argv[1]))["libraries"]}
+one = json.load(open(sys.argv[2]))["libraries"][0]
+assert list(both) == ["kdl", "ceres"], list(both)
+assert both["ceres"] == one
+assert sum(o.get("run", 0) for o in one["operations"]) > 0
+PY
+fi
 echo "audit CLI: all checks passed"

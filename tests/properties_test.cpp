@@ -1,6 +1,7 @@
 // The laws of properties/ on the implementations that must satisfy all of
 // them: the reference at 60 digits on both backends (Hamilton/active and
-// Shuster/passive), the reference instantiated at double, and quatref::fast
+// Shuster/passive), the reference instantiated at double and at float (binary32:
+// float inputs, u = 2^-24, properties/README.md), and quatref::fast
 // (plain, accurate product, and the batch API at n = 1 where it has the operation). One test per (implementation, law); a
 // failure prints RapidCheck's minimal counterexample and the replay line.
 // Level and seed: QUATREF_LEVEL, QUATREF_PROPERTY_SEED (properties/README.md).
@@ -30,6 +31,9 @@ struct target {
     }
 };
 
+/// The reference run at its own precision (run_on_reference), not a built-in subject.
+bool is_backend(const std::string& subject) { return subject == "reference-mpfr" || subject == "reference-cpp_bin_float"; }
+
 /// Runs every law of a target once (all tests of the target share the run)
 /// and returns the result of one law.
 const prop::law_result& result_of(const target& t, const std::string& law) {
@@ -38,7 +42,7 @@ const prop::law_result& result_of(const target& t, const std::string& law) {
     if (it == runs.end()) {
         const auto o = prop::options_from_environment();
         std::vector<prop::law_result> r;
-        if (t.subject.rfind("reference-", 0) == 0 && t.subject != "reference-double") {
+        if (is_backend(t.subject)) {
             r = prop::run_on_reference(t.subject.substr(10), t.conv, o);
         } else {
             auto s = vec::make_builtin_subject(t.subject);
@@ -60,13 +64,12 @@ std::vector<case_> cases() {
     const vec::convention_spec hamilton{}, jpl{"shuster", "scalar_last", "passive"};
     const std::vector<target> targets = {
         {"reference-mpfr", hamilton}, {"reference-mpfr", jpl}, {"reference-cpp_bin_float", hamilton},
-        {"reference-double", hamilton}, {"fast", hamilton}, {"fast-accurate", hamilton},
+        {"reference-double", hamilton}, {"reference-float", hamilton}, {"fast", hamilton}, {"fast-accurate", hamilton},
         {"fast-batch", hamilton, false},
     };
     std::vector<case_> r;
     for (const auto& t : targets) {
-        const bool reference = t.subject.rfind("reference-", 0) == 0 && t.subject != "reference-double";
-        for (const auto& l : prop::catalogue(reference)) r.push_back({t, l.name});
+        for (const auto& l : prop::catalogue(is_backend(t.subject))) r.push_back({t, l.name});
     }
     return r;
 }

@@ -72,7 +72,7 @@ double angle_about_z(const std::vector<double>& q) { return 2 * std::atan2(q[3],
 // ---- the registry ------------------------------------------------------------
 
 TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
-    std::vector<std::string> expected = {"reference-double", "naive", "fast", "fast-accurate", "fast-batch"};
+    std::vector<std::string> expected = {"reference-double", "reference-float", "naive", "fast", "fast-accurate", "fast-batch"};
 #ifdef QUATREF_SUBJECT_EIGEN
     expected.push_back("eigen");  // built where Eigen 3.4 was found
 #endif
@@ -106,10 +106,11 @@ TEST(BuiltinSubjects, RegistryNamesAndMetadata) {
         EXPECT_EQ(s->name(), n);
         const bool last = std::find(scalar_last.begin(), scalar_last.end(), n) != scalar_last.end();
         // Bullet's default build computes in float: it declares (and is judged by) binary32.
-        const std::string precision = n == "bullet-float" || n == "glm-float" ? "binary32" : "binary64";
+        const std::string precision = n == "bullet-float" || n == "glm-float" || n == "reference-float" ? "binary32" : "binary64";
         EXPECT_EQ(s->convention(), (convention_spec{"hamilton", last ? "scalar_last" : "scalar_first", "active", precision})) << n;
     }
     EXPECT_EQ(make_builtin_subject("reference-double")->version(), "quatref reference at double");
+    EXPECT_EQ(make_builtin_subject("reference-float")->version(), "quatref reference at float");
     EXPECT_EQ(make_builtin_subject("naive")->version(), "textbook formulas");
 }
 

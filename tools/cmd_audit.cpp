@@ -9,6 +9,7 @@
 #include <exec_subject.hpp>
 #include <numbers.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -55,25 +56,24 @@ audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit
                                           {"count_per_operation", o.level2_count}, {"seed", o.level2_seed}}
                             : audit::json{{"path", vpath}, {"level", 1}, {"format", "quatref-vectors/1"}};
     audit::json libs = audit::json::array();
+    try {
+        for (auto& l : audit::audit_libraries(todo, o)) libs.push_back(std::move(l));
+    } catch (const vec::vector_file_error& e) {
+        std::fprintf(stderr, "quatref audit: bad vector file: %s\n", e.what());
+        return {2, 0};
+    } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "quatref audit: %s\n", e.what());
+        return {2, 0};
+    }
     long unconfirmed = 0;
-    for (const auto& l : todo) {
-        std::fprintf(stderr, "quatref audit: %s ...\n", l.name.c_str());
-        try {
-            libs.push_back(audit::audit_library(l, o));
-        } catch (const vec::vector_file_error& e) {
-            std::fprintf(stderr, "quatref audit: bad vector file: %s\n", e.what());
-            return {2, 0};
-        } catch (const std::runtime_error& e) {
-            std::fprintf(stderr, "quatref audit: %s: %s\n", l.name.c_str(), e.what());
-            return {2, 0};
-        }
-        for (const auto& f : libs.back()["findings"])
+    for (const auto& l : libs)
+        for (const auto& f : l["findings"])
             if (!f["confirmed"].get<bool>()) {
                 ++unconfirmed;
-                std::fprintf(stderr, "quatref audit: %s: finding %s no longer reproduces (%s)\n", l.name.c_str(),
-                             f["id"].get<std::string>().c_str(), f["error"].get<std::string>().c_str());
+                std::fprintf(stderr, "quatref audit: %s: finding %s no longer reproduces (%s)\n",
+                             l["name"].get<std::string>().c_str(), f["id"].get<std::string>().c_str(),
+                             f["error"].get<std::string>().c_str());
             }
-    }
     report["libraries"] = libs;
     report["summary"] = audit::summary_rows(libs);
     std::filesystem::remove_all(o.work_dir, ec);
@@ -104,7 +104,8 @@ audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit
 }
 
 int cmd_audit(int argc, char** argv) {
-    std::string lib_name, exec, convention, out = "quatref-audit";
+    std::vector<std::string> lib_names;
+    std::string exec, convention, out = "quatref-audit";
     std::string render;
     bool all = false, list = false;
     audit::audit_options o;
@@ -112,7 +113,7 @@ int cmd_audit(int argc, char** argv) {
     o.findings_dir = std::filesystem::path(QUATREF_SOURCE_DIR) / "tools" / "audit" / "findings";
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--lib") lib_name = option_value(argc, argv, i);
+        if (a == "--lib") lib_names.push_back(option_value(argc, argv, i));
         else if (a == "--exec") exec = option_value(argc, argv, i);
         else if (a == "--convention") convention = option_value(argc, argv, i);
         else if (a == "--all") all = true;
@@ -159,8 +160,8 @@ int cmd_audit(int argc, char** argv) {
             std::printf("%-18s %-11s %s\n", l.name.c_str(), l.kind.c_str(), l.unavailable.empty() ? "available" : ("unavailable: " + l.unavailable).c_str());
         return 0;
     }
-    if ((all ? 1 : 0) + (lib_name.empty() ? 0 : 1) + (exec.empty() ? 0 : 1) != 1)
-        throw usage_error("audit needs exactly one of --lib NAME, --exec 'COMMAND' or --all (quatref audit --list)");
+    if ((all ? 1 : 0) + (lib_names.empty() ? 0 : 1) + (exec.empty() ? 0 : 1) != 1)
+        throw usage_error("audit needs exactly one of --lib NAME (repeatable), --exec 'COMMAND' or --all (quatref audit --list)");
     if (!convention.empty() && exec.empty()) throw usage_error("--convention is for --exec");
 
     std::vector<audit::library> todo;
@@ -168,17 +169,18 @@ int cmd_audit(int argc, char** argv) {
         for (const auto& l : known)
             if (l.unavailable.empty()) todo.push_back(l);
             else std::fprintf(stderr, "quatref audit: skipping %s: %s\n", l.name.c_str(), l.unavailable.c_str());
-    } else if (!lib_name.empty()) {
-        bool found = false;
-        for (const auto& l : known)
-            if (l.name == lib_name) {
-                if (!l.unavailable.empty()) {
-                    std::fprintf(stderr, "quatref audit: %s is not available here: %s\n", l.name.c_str(), l.unavailable.c_str());
-                    return 2;
-                }
-                todo.push_back(l), found = true;
+    } else if (!lib_names.empty()) {
+        for (const auto& name : lib_names) {
+            const auto it = std::find_if(known.begin(), known.end(), [&](const audit::library& l) { return l.name == name; });
+            if (it == known.end()) throw usage_error("unknown library '" + name + "' (quatref audit --list)");
+            if (std::any_of(todo.begin(), todo.end(), [&](const audit::library& l) { return l.name == name; }))
+                throw usage_error("--lib " + name + " given twice");
+            if (!it->unavailable.empty()) {
+                std::fprintf(stderr, "quatref audit: %s is not available here: %s\n", name.c_str(), it->unavailable.c_str());
+                return 2;
             }
-        if (!found) throw usage_error("unknown library '" + lib_name + "' (quatref audit --list)");
+            todo.push_back(*it);
+        }
     } else {
         audit::library l;
         l.kind = "protocol";

@@ -5,6 +5,7 @@
 
 #include <quatref/reference.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -12,6 +13,18 @@
 namespace quatref::prop::gen {
 
 namespace {
+
+thread_local input_format g_format = input_format::binary64;
+bool single() { return g_format == input_format::binary32; }
+// g++ 12.2 at -O2 miscompiles {(double)(float)v.x, (double)(float)v.y, ...}:
+// its SLP vectorizer keeps the narrowing of the last member only (a ten-line
+// program shows it; clang, and g++ with -fno-tree-slp-vectorize, are right).
+// The volatile keeps every rounding; tests/properties_binary32_test.cpp checks
+// that every generator's output is a float.
+double to_float(double x) {
+    volatile float f = static_cast<float>(x);
+    return f;
+}
 
 using W = ref::bin_real_t<60>;  // the exact-enough arithmetic for matrices made from quaternions
 
@@ -30,6 +43,7 @@ std::vector<int> exponents_by_size(int lo, int hi) {
 }
 
 rc::Gen<int> exponent(int lo, int hi) {
+    lo = range_bound(lo), hi = range_bound(hi);
     auto order = std::make_shared<std::vector<int>>(exponents_by_size(lo, hi));
     return rc::gen::map(rc::gen::inRange<std::size_t>(0, order->size()), [order](std::size_t i) { return (*order)[i]; });
 }
@@ -45,7 +59,7 @@ rc::Gen<vec_in> direction() {
     return rc::gen::apply(
         [](double f1, double f2) {
             const double c = 1 - 2 * f1, r = std::sqrt(std::fmax(0.0, 1 - c * c)), phi = two_pi * f2;
-            return vec_in{c, r * std::cos(phi), r * std::sin(phi)};
+            return to_input(vec_in{c, r * std::cos(phi), r * std::sin(phi)});
         },
         fraction(), fraction());
 }
@@ -57,11 +71,14 @@ ref::quat<T> lift(const quat_in& q) {
     return {T(q.w), T(q.x), T(q.y), T(q.z)};
 }
 
+/// m rounded to the current format. For binary32 through double: at most half
+/// a float ulp plus 2^-54 per entry (|entries| <= 1), within the laws' input_u
+/// per entry.
 mat_in rounded(const ref::mat3<W>& m) {
     mat_in r;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) r.m[i][j] = static_cast<double>(m.m[i][j]);
-    return r;
+    return to_input(r);
 }
 
 int largest_component(const quat_in& q) {
@@ -74,9 +91,33 @@ int largest_component(const quat_in& q) {
 
 }  // namespace
 
+input_format current_format() { return g_format; }
+drawing_in::drawing_in(input_format f) : saved_(g_format) { g_format = f; }
+drawing_in::~drawing_in() { g_format = saved_; }
+
+int range_bound(int b) { return single() && std::abs(b) >= 100 ? b / 8 : b; }
+double input_u() { return single() ? 0x1p-24 : 0x1p-53; }
+double to_input(double x) { return single() ? to_float(x) : x; }
+quat_in to_input(const quat_in& q) {
+    if (!single()) return q;
+    return {to_float(q.w), to_float(q.x), to_float(q.y), to_float(q.z)};
+}
+vec_in to_input(const vec_in& v) {
+    if (!single()) return v;
+    return {to_float(v.x), to_float(v.y), to_float(v.z)};
+}
+mat_in to_input(const mat_in& m) {
+    if (!single()) return m;
+    mat_in r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r.m[i][j] = to_float(m.m[i][j]);
+    return r;
+}
+
 rc::Gen<double> fraction() {
-    return rc::gen::map(rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << 53),
-                        [](std::uint64_t k) { return static_cast<double>(k) * 0x1p-53; });
+    const int bits = single() ? 24 : 53;
+    return rc::gen::map(rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << bits),
+                        [bits](std::uint64_t k) { return std::ldexp(static_cast<double>(k), -bits); });
 }
 
 rc::Gen<double> power_of_two(int lo, int hi) {
@@ -88,7 +129,7 @@ rc::Gen<quat_in> uniform_unit_quaternion() {
         [](double u1, double u2, double u3, int negative) {
             const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
             const double t1 = two_pi * u2, t2 = two_pi * u3;
-            return with_sign({a * std::cos(t1), a * std::sin(t1), b * std::sin(t2), b * std::cos(t2)}, negative);
+            return to_input(with_sign({a * std::cos(t1), a * std::sin(t1), b * std::sin(t2), b * std::cos(t2)}, negative));
         },
         fraction(), fraction(), fraction(), choice(2));
 }
@@ -103,7 +144,7 @@ rc::Gen<quat_in> rotation() {
                 if (kind == 1) w = 1, s = 0;              // exactly 0
                 if (kind == 2) w = std::cos(d / 2), s = std::sin(d / 2);  // angle d
                 if (kind == 3) w = std::sin(d / 2), s = std::cos(d / 2);  // angle pi - d
-                return with_sign({w, s * n.x, s * n.y, s * n.z}, negative);
+                return to_input(with_sign({w, s * n.x, s * n.y, s * n.z}, negative));
             },
             direction(), rc::gen::inRange(1, 61), fraction(), choice(2));
     });
@@ -125,7 +166,9 @@ rc::Gen<quat_in> quaternion(int lo, int hi, int spread) {
             const double m = std::fmax(std::fmax(std::fabs(c[0]), std::fabs(c[1])), std::fmax(std::fabs(c[2]), std::fabs(c[3])));
             const int k = e - std::ilogb(m);
             for (double& x : c) x = std::ldexp(x, k);
-            return quat_in{c[0], c[1], c[2], c[3]};
+            // (q is already in the format; a spread component scaled below float's
+            // normal range is rounded again: the largest stays exact.)
+            return to_input(quat_in{c[0], c[1], c[2], c[3]});
         },
         rotation(), exponent(lo, hi), choice(3), rc::gen::inRange(0, spread + 1), rc::gen::inRange(0, spread + 1),
         rc::gen::inRange(0, spread + 1), rc::gen::inRange(0, spread + 1), rc::gen::inRange(1, 15));
@@ -135,7 +178,7 @@ rc::Gen<quat_in> near_unit_quaternion() {
     return rc::gen::apply(
         [](quat_in q, double f, int k, int negative) {
             const double l = 1 + (negative ? -f : f) * std::ldexp(1.0, -k);
-            return quat_in{l * q.w, l * q.x, l * q.y, l * q.z};
+            return to_input(quat_in{l * q.w, l * q.x, l * q.y, l * q.z});
         },
         rotation(), fraction(), rc::gen::inRange(1, 61), choice(2));
 }
@@ -151,7 +194,7 @@ rc::Gen<vec_in> vector(int lo, int hi) {
                 if (zeros & 4) v.z = 0;
                 if (v.x == 0 && v.y == 0 && v.z == 0) v.x = m;
             }
-            return v;
+            return to_input(v);
         },
         direction(), fraction(), exponent(lo, hi), choice(8), rc::gen::inRange(1, 7));
 }
@@ -162,15 +205,17 @@ rc::Gen<matrix_case> shepperd_boundary_matrix() {
             static const int pairs[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
             static const int ulps[7] = {0, 1, -1, 2, -2, 3, -3};
             const int i = pairs[pair][0], j = pairs[pair][1];
-            const double a = 0.5 + fa / 2;  // the tied magnitude, in [0.5, 1)
-            double b = a;
-            for (int n = 0; n < std::abs(ulps[k_index]); ++n) b = std::nextafter(b, ulps[k_index] > 0 ? 2.0 : 0.0);
+            const double a = to_input(0.5 + fa / 2);  // the tied magnitude, in [0.5, 1]
+            double b = a;  // k ulps of the format away
+            for (int n = 0; n < std::abs(ulps[k_index]); ++n)
+                b = single() ? to_float(std::nextafter(static_cast<float>(b), ulps[k_index] > 0 ? 2.0f : 0.0f))
+                             : std::nextafter(b, ulps[k_index] > 0 ? 2.0 : 0.0);
             double c[4];
             int rest = 0;
             for (int m = 0; m < 4; ++m) {
                 if (m == i) c[m] = a;
                 else if (m == j) c[m] = b;
-                else c[m] = a * (rest++ == 0 ? fb : fc);  // strictly smaller than the pair
+                else c[m] = to_input(a * (rest++ == 0 ? fb : fc));  // smaller than the pair
                 if (signs >> m & 1) c[m] = -c[m];
             }
             matrix_case r;
@@ -190,7 +235,9 @@ rc::Gen<perturbed_matrix_case> perturbed_matrix() {
     const auto entries = rc::gen::container<std::vector<double>>(9, signed_fraction());
     return rc::gen::apply(
         [](quat_in q, std::vector<double> e, int k_from_52) {
-            const int k = 52 - k_from_52;  // shrinks to the smallest perturbation, 2^-52
+            // k in [6, 52] (binary32: [6, 23]); shrinks to the smallest perturbation, 2^-52 (2^-23).
+            const int top = single() ? 23 : 52;
+            const int k = top - std::min(k_from_52, top - 6);
             ref::mat3<W> m = ref::active_matrix(ref::normalize(lift<W>(q)));
             W f(0);
             for (int r = 0; r < 3; ++r)
@@ -202,13 +249,14 @@ rc::Gen<perturbed_matrix_case> perturbed_matrix() {
             perturbed_matrix_case out;
             out.q = q;
             out.m = rounded(m);
-            // ||eps E||_F of the exact perturbation, plus the rounding of m (half an ulp <= 2^-53 per entry,
-            // entries below 2): a bound on ||fl(R + eps E) - R||_F.
-            out.perturbation = std::nextafter(static_cast<double>(sqrt(f)) + 3 * 0x1p-52, 1.0);
+            // ||eps E||_F of the exact perturbation, plus the rounding of m (half an ulp <= input_u per entry,
+            // entries below 2, nine entries: 3 input_u; bounded by 3 * 2 input_u, which also covers
+            // binary32's rounding through double): a bound on ||fl(R + eps E) - R||_F.
+            out.perturbation = std::nextafter(static_cast<double>(sqrt(f)) + 3 * 2 * input_u(), 1.0);
             out.branch = largest_component(q);
             return out;
         },
-        base, entries, rc::gen::inRange(0, 47));
+        base, entries, rc::gen::inRange(0, (single() ? 23 : 52) - 5));
 }
 
 rc::Gen<vec_in> angular_rate(int lo, int hi) {
@@ -217,7 +265,7 @@ rc::Gen<vec_in> angular_rate(int lo, int hi) {
         return rc::gen::apply(
             [](vec_in d, double f, int e) {
                 const double m = std::ldexp(1 + f, e);
-                return vec_in{d.x * m, d.y * m, d.z * m};
+                return to_input(vec_in{d.x * m, d.y * m, d.z * m});
             },
             direction(), fraction(), exponent(lo, hi));
     });
@@ -226,7 +274,7 @@ rc::Gen<vec_in> angular_rate(int lo, int hi) {
 rc::Gen<double> time_step(int kmax) {
     return rc::gen::mapcat(choice(8), [kmax](int mode) -> rc::Gen<double> {
         if (mode == 0) return rc::gen::just(0.0);
-        return rc::gen::apply([](double f, int k) { return std::ldexp(1 + f, -k); }, fraction(), rc::gen::inRange(0, kmax + 1));
+        return rc::gen::apply([](double f, int k) { return to_input(std::ldexp(1 + f, -k)); }, fraction(), rc::gen::inRange(0, kmax + 1));
     });
 }
 

@@ -41,6 +41,8 @@ std::vector<law<Ops>> all_laws() {
 
 template <class Ops>
 std::vector<law_result> run_laws(const Ops& ops, const run_options& o) {
+    // A binary32 implementation gets binary32 inputs (generators.hpp).
+    const gen::drawing_in format(ops.convention().single() ? gen::input_format::binary32 : gen::input_format::binary64);
     std::vector<law_result> out;
     for (const auto& l : all_laws<Ops>()) {
         if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), l.name) == o.only.end()) continue;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -352,15 +353,81 @@ opened_library open_library(const library& lib, double timeout) {
     return r;
 }
 
-json audit_library(const library& lib, const audit_options& o) {
-    const opened_library opened = open_library(lib, o.timeout);
-    const fingerprint& fp = opened.fp;
-    vec::subject* const canonical = opened.canonical.get();
-    convention_override s(*canonical, fp.convention);
+namespace {
 
+/// One library under audit: started and probed, then fed vector files (level
+/// 1: the committed set; level 2: shards shared with the other libraries of
+/// its convention), and finally reported.
+class library_run {
+public:
+    library_run(const library& lib, const audit_options& o)
+        : lib_(lib), o_(o), opened_(open_library(lib, o.timeout)), s_(*opened_.canonical, opened_.fp.convention) {}
+
+    const vec::convention_spec& convention() const { return opened_.fp.convention; }
+    const library& lib() const { return lib_; }
+
+    /// The families with an operation the library answers at all (a level-1
+    /// look), so that level 2 makes only vectors it can be checked on.
+    std::vector<std::string> answered_families() {
+        const vec::check_report probe_rep = vec::run_check(s_, vec::vector_files(o_.vectors));
+        std::vector<std::string> out;
+        for (const auto& fam : vec::families()) {
+            bool has = false;
+            for (const auto& op : vec::operations())
+                for (const auto& [key, cells] : probe_rep.cells)
+                    has = has || (op.family == fam && key.rfind(op.name + " [", 0) == 0 && cells.at("*").run > 0);
+            if (has) out.push_back(fam);
+        }
+        return out;
+    }
+
+    void check(const std::vector<std::filesystem::path>& files) {
+        vec::merge_into(rep_, vec::run_check(s_, files, [this](const vec::test_observation& t) { observe(t); }));
+    }
+
+    json finish();
+
+private:
+    // Samples for the plots: every test at level 1; at level 2 a reservoir of
+    // kMaxSamples per operation (SplitMix64, seed 1: the same report every run),
+    // the worst always kept.
+    static constexpr std::size_t kMaxSamples = 5000;
+    void observe(const vec::test_observation& t) {
+        angle_pair a;
+        if (t.measured && input_angle(*t.op, *t.inputs, a)) {
+            const sample x{a.angle, a.pi_minus, t.error, t.id};
+            auto& v = samples_[t.op->name];
+            const long n = ++seen_[t.op->name];
+            if (v.size() < kMaxSamples) v.push_back(x);
+            else if (const auto j = pick_.below(static_cast<std::uint64_t>(n)); j < kMaxSamples) v[j] = x;
+            auto w = worst_sample_.find(t.op->name);
+            if (w == worst_sample_.end() || !(t.error <= w->second.error)) worst_sample_[t.op->name] = x;
+        }
+        if (!t.passed && o_.shrink && failing_kept_[t.op->name]++ < 200) failing_inputs_[t.id] = *t.inputs;
+    }
+
+    library lib_;
+    const audit_options& o_;
+    opened_library opened_;
+    convention_override s_;
+    vec::check_report rep_;
+    std::map<std::string, std::vector<sample>> samples_;
+    std::map<std::string, long> seen_;
+    std::map<std::string, sample> worst_sample_;
+    quatref::ref::splitmix64 pick_{1};
+    std::map<std::string, vec::values> failing_inputs_;  // test id -> canonical inputs, for shrinking
+    std::map<std::string, long> failing_kept_;
+};
+
+json library_run::finish() {
+    const library& lib = lib_;
+    const audit_options& o = o_;
+    const fingerprint& fp = opened_.fp;
+    convention_override& s = s_;
+    const vec::check_report& rep = rep_;
     json j;
     j["name"] = lib.name;
-    j["version"] = canonical->version();
+    j["version"] = opened_.canonical->version();
     j["kind"] = lib.kind;
     j["command"] = lib.kind == "protocol" ? json(lib.command) : json(nullptr);
     j["declared"] = convention_json(lib.declared);
@@ -369,77 +436,9 @@ json audit_library(const library& lib, const audit_options& o) {
     j["fingerprint"] = {{"traits", traits}, {"convention", convention_json(fp.convention)}, {"consistent", fp.consistent},
                         {"problems", fp.problems}};
 
-    // The vectors of the probed convention, with every test's error and angle.
-    // Samples for the plots: every test at level 1; at level 2 a reservoir of
-    // kMaxSamples per operation (SplitMix64, seed 1: the same report every run),
-    // the worst always kept.
-    constexpr std::size_t kMaxSamples = 5000;
-    std::map<std::string, std::vector<sample>> samples;
-    std::map<std::string, long> seen;
-    std::map<std::string, sample> worst_sample;
-    quatref::ref::splitmix64 pick(1);
-    std::map<std::string, vec::values> failing_inputs;  // test id -> canonical inputs, for shrinking
-    std::map<std::string, long> failing_kept;
-    const auto observe = [&](const vec::test_observation& t) {
-        angle_pair a;
-        if (t.measured && input_angle(*t.op, *t.inputs, a)) {
-            const sample x{a.angle, a.pi_minus, t.error, t.id};
-            auto& v = samples[t.op->name];
-            const long n = ++seen[t.op->name];
-            if (v.size() < kMaxSamples) v.push_back(x);
-            else if (const auto j = pick.below(static_cast<std::uint64_t>(n)); j < kMaxSamples) v[j] = x;
-            auto w = worst_sample.find(t.op->name);
-            if (w == worst_sample.end() || !(t.error <= w->second.error)) worst_sample[t.op->name] = x;
-        }
-        if (!t.passed && o.shrink && failing_kept[t.op->name]++ < 200) failing_inputs[t.id] = *t.inputs;
-    };
-    vec::check_report rep;
-    if (o.level2_count > 0) {
-        vec::gen_options g;
-        g.level = 2;
-        g.count = o.level2_count;
-        g.seed = o.level2_seed;
-        g.only = fp.convention;
-        g.binary32 = fp.convention.single() ? 2 : 0;
-        g.commit = "level-2 audit";
-        g.out_dir = o.work_dir / "level2";
-        // Only the families with an operation the library has (a level-1 look
-        // at which operations answer at all).
-        {
-            const vec::check_report probe_rep = vec::run_check(s, vec::vector_files(o.vectors));
-            for (const auto& fam : vec::families()) {
-                bool has = false;
-                for (const auto& op : vec::operations())
-                    for (const auto& [key, cells] : probe_rep.cells)
-                        has = has || (op.family == fam && key.rfind(op.name + " [", 0) == 0 && cells.at("*").run > 0);
-                if (has) g.families.push_back(fam);
-            }
-        }
-        // Shards by seed, not by index: shard i makes count / shards random cases
-        // with its own seed (shard 0 also the curated and structured ones), so no
-        // shard builds the whole run's cases; together they are `count` per group.
-        long ops_here = 0;
-        for (const auto& op : vec::operations())
-            ops_here += std::count(g.families.begin(), g.families.end(), op.family) ? 1 : 0;
-        const long total = o.level2_count * std::max(1L, ops_here) * 7 / 4;
-        const long shards = std::max(1L, total / std::max(1L, o.shard_cases));
-        g.count = (o.level2_count + shards - 1) / shards;
-        std::filesystem::create_directories(g.out_dir);
-        for (long i = 0; i < shards; ++i) {
-            g.seed = o.level2_seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(i + 1));
-            g.curated = i == 0;
-            std::vector<std::filesystem::path> files;
-            for (const auto& f : vec::generate(g)) files.push_back(f.file);
-            vec::merge_into(rep, vec::run_check(s, files, observe));
-            for (const auto& f : files) std::filesystem::remove(f);
-            std::fprintf(stderr, "quatref audit: %s: level 2, shard %ld/%ld checked\n", lib.name.c_str(), i + 1, shards);
-        }
-    } else {
-        rep = vec::run_check(s, vec::vector_files(o.vectors), observe);
-    }
-    for (const auto& entry : worst_sample) {  // the worst is always drawn
+    for (const auto& entry : worst_sample_) {  // the worst is always drawn
         const sample& w = entry.second;  // (not a structured binding: clang 14 cannot capture one)
-        auto& v = samples[entry.first];
+        auto& v = samples_[entry.first];
         if (std::none_of(v.begin(), v.end(), [&](const sample& x) { return x.id == w.id; })) v.push_back(w);
     }
     json ops = json::array();
@@ -476,11 +475,11 @@ json audit_library(const library& lib, const audit_options& o) {
                                          {"worst", c.errors.empty() ? json(nullptr) : error_value(c.worst)}});
         oj["flags"] = flags;
         json sj = json::array();
-        for (const auto& x : samples[op.name])
+        for (const auto& x : samples_[op.name])
             sj.push_back({{"angle", x.angle}, {"pi_minus_angle", x.pi_minus}, {"error", error_value(x.error)}, {"id", x.id}});
         oj["samples"] = sj;
         oj["histogram"] = histogram(all->errors);
-        if (o.shrink) oj["shrunk"] = shrink_operation(s, op.name, rep, failing_inputs, o);
+        if (o.shrink) oj["shrunk"] = shrink_operation(s, op.name, rep, failing_inputs_, o);
         ops.push_back(oj);
     }
     j["operations"] = ops;
@@ -489,14 +488,8 @@ json audit_library(const library& lib, const audit_options& o) {
     prop::run_options po;
     po.level = o.props_level;
     po.seed = 1;
-    // The laws' generators draw doubles and their tolerances are in binary64's u:
-    // a float library would fail them by its format alone. Until laws for
-    // binary32 exist, they are skipped for it, and the report says why.
-    std::vector<prop::law_result> laws = fp.convention.single() ? std::vector<prop::law_result>{} : prop::run_on_subject(s, po);
-    if (fp.convention.single())
-        for (const auto& l : prop::catalogue())
-            laws.push_back({l.name, l.group, prop::law_result::status::skipped, 0,
-                            "binary32 library: the laws are stated for binary64 inputs and tolerances", 0});
+    // (A binary32 library gets binary32 inputs and float's u: properties/README.md.)
+    const std::vector<prop::law_result> laws = prop::run_on_subject(s, po);
     json lj = json::array();
     long passed = 0, failed = 0, skipped = 0;
     for (const auto& l : laws) {
@@ -519,6 +512,88 @@ json audit_library(const library& lib, const audit_options& o) {
     j["findings"] = findings;
     return j;
 }
+
+
+}  // namespace
+
+std::vector<json> audit_libraries(const std::vector<library>& libs, const audit_options& o) {
+    std::vector<std::unique_ptr<library_run>> runs;
+    for (const auto& lib : libs) {
+        std::fprintf(stderr, "quatref audit: %s ...\n", lib.name.c_str());
+        try {
+            runs.push_back(std::make_unique<library_run>(lib, o));
+        } catch (const vec::vector_file_error&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            throw std::runtime_error(lib.name + ": " + e.what());
+        }
+    }
+    if (o.level2_count <= 0) {
+        for (auto& r : runs) r->check(vec::vector_files(o.vectors));
+    } else {
+        // Level 2: the libraries of one probed convention share every shard
+        // (made once, checked by each, then deleted: one shard on disk at a
+        // time). Shards are by seed, not by index: shard i makes count / shards
+        // random cases per group with its own seed (shard 0 also the curated and
+        // structured ones), so no shard builds the whole run's cases. The shard
+        // plan depends only on --count, --seed and the catalogue, never on which
+        // libraries run together: `--lib X` sees the same cases as `--all`.
+        std::map<std::string, std::vector<library_run*>> by_convention;
+        for (auto& r : runs) by_convention[r->convention().str()].push_back(r.get());
+        const long total = o.level2_count * static_cast<long>(vec::operations().size()) * 7 / 4;
+        const long shards = std::max(1L, total / std::max(1L, o.shard_cases));
+        for (auto& [conv, group] : by_convention) {
+            vec::gen_options g;
+            g.level = 2;
+            g.count = (o.level2_count + shards - 1) / shards;
+            g.only = group.front()->convention();
+            g.binary32 = g.only->single() ? 2 : 0;
+            g.commit = "level-2 audit";
+            g.out_dir = o.work_dir / "level2";
+            std::map<library_run*, std::set<std::string>> wants;  // each library's families
+            std::set<std::string> all;
+            for (auto* r : group)
+                for (const auto& f : r->answered_families()) wants[r].insert(f), all.insert(f);
+            g.families.assign(all.begin(), all.end());
+            std::filesystem::create_directories(g.out_dir);
+            std::string names;
+            for (auto* r : group) names += (names.empty() ? "" : ", ") + r->lib().name;
+            for (long i = 0; i < shards; ++i) {
+                g.seed = o.level2_seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(i + 1));
+                g.curated = i == 0;
+                const auto made = vec::generate(g);
+                for (auto* r : group) {
+                    std::vector<std::filesystem::path> files;
+                    for (const auto& f : made)
+                        if (wants[r].count(f.family)) files.push_back(f.file);
+                    try {
+                        r->check(files);
+                    } catch (const vec::vector_file_error&) {
+                        throw;
+                    } catch (const std::runtime_error& e) {
+                        throw std::runtime_error(r->lib().name + ": " + e.what());
+                    }
+                }
+                for (const auto& f : made) std::filesystem::remove(f.file);
+                std::fprintf(stderr, "quatref audit: level 2 (%s): %s: shard %ld/%ld checked\n", conv.c_str(), names.c_str(),
+                             i + 1, shards);
+            }
+        }
+    }
+    std::vector<json> out;
+    for (auto& r : runs) {
+        try {
+            out.push_back(r->finish());
+        } catch (const vec::vector_file_error&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            throw std::runtime_error(r->lib().name + ": " + e.what());
+        }
+    }
+    return out;
+}
+
+json audit_library(const library& lib, const audit_options& o) { return audit_libraries({lib}, o).front(); }
 
 json summary_rows(const json& libraries) {
     // quatref::fast's machine-checked bounds (vectors/proofs/README.md: the

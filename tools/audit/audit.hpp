@@ -57,8 +57,13 @@ struct opened_library {
 /// Throws std::runtime_error when a protocol library cannot be started.
 opened_library open_library(const library& lib, double timeout);
 
-/// The report's LIBRARY object. Throws std::runtime_error when the library
-/// cannot be started, vec::vector_file_error for a malformed vector file.
+/// The report's LIBRARY objects, in the order of `libs`. At level 2 the
+/// libraries of one probed convention are checked on the same shards, each
+/// made once. Throws std::runtime_error (its message starting with the
+/// library's name) when a library cannot be started or breaks the protocol,
+/// vec::vector_file_error for a malformed vector file.
+std::vector<json> audit_libraries(const std::vector<library>& libs, const audit_options& o);
+/// One library: audit_libraries({lib}, o).
 json audit_library(const library& lib, const audit_options& o);
 
 /// The report's summary rows for the given LIBRARY objects.

@@ -14,6 +14,7 @@ struct entry {
 
 const entry kBuiltins[] = {
     {reference_double_adapter::name, &make_reference_double_subject},
+    {reference_float_adapter::name, &make_reference_float_subject},
     {naive_adapter::name, &make_naive_subject},
     {"fast", &make_fast_subject},
     {"fast-accurate", &make_fast_accurate_subject},

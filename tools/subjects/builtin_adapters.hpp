@@ -11,10 +11,13 @@
 
 namespace quatref::vec {
 
-/// The reference (quatref::ref) instantiated at T = double. Every operation of
-/// the catalogue; invalid input throws quatref::ref::invalid_input.
-struct reference_double_adapter {
-    static constexpr const char* name = "reference-double";
+/// The reference (quatref::ref) instantiated at T = double ("reference-double")
+/// or T = float ("reference-float", declared binary32: the reference's formulas
+/// in float, for the binary32 vectors and the laws' binary32 inputs). Every
+/// operation of the catalogue; invalid input throws quatref::ref::invalid_input.
+template <class T>
+struct reference_adapter {
+    static constexpr const char* name = sizeof(T) == sizeof(float) ? "reference-float" : "reference-double";
     static std::string version();
     static convention_spec convention();
 
@@ -42,6 +45,8 @@ struct reference_double_adapter {
     static quat_d slerp(const quat_d& a, const quat_d& b, double t);
     static double angle_between(const quat_d& a, const quat_d& b);
 };
+using reference_double_adapter = reference_adapter<double>;
+using reference_float_adapter = reference_adapter<float>;
 
 /// Textbook formulas in plain double with no robustness measures (naive.cpp
 /// lists which formula breaks where). Never throws: bad input gives NaN, inf
@@ -78,6 +83,7 @@ struct naive_adapter {
 
 /// Registration: one factory per built-in subject (used by builtin.cpp).
 std::unique_ptr<subject> make_reference_double_subject();
+std::unique_ptr<subject> make_reference_float_subject();
 std::unique_ptr<subject> make_naive_subject();
 /// quatref::fast (impl/), in fast.cpp.
 std::unique_ptr<subject> make_fast_subject();

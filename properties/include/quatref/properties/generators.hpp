@@ -14,9 +14,50 @@
 
 namespace quatref::prop::gen {
 
-/// [0, 1) in steps of 2^-53 (k 2^-53, k uniform; shrinks to 0).
+// ---- the format the inputs are drawn in ---------------------------------------------
+//
+// The laws are stated for binary64 inputs. For a binary32 implementation
+// (a subject that declares binary32) the generators draw binary32 inputs
+// instead, on the thread that runs the laws (run_laws sets it from the
+// subject's convention): every generated value is a float (fractions in steps
+// of 2^-24, every output rounded to float once), and the laws' range bounds
+// |b| >= 100 — chosen to keep every partial result's scale within
+// [2^-900, 2^900] in binary64 — become b / 8 (truncated), which keeps it
+// within [2^-112.5, 2^112.5], inside float's normal range [2^-126, 2^128)
+// as [2^-900, 2^900] is inside double's. Smaller bounds (angles 2^-60, rates,
+// time steps, exponents of -30 ... 4) are about accuracy, not range, and stay.
+
+enum class input_format { binary64, binary32 };
+/// The current thread's format (binary64 unless a drawing_in is alive).
+input_format current_format();
+/// Draws in `f` on this thread while alive.
+class drawing_in {
+public:
+    explicit drawing_in(input_format f);
+    ~drawing_in();
+    drawing_in(const drawing_in&) = delete;
+    drawing_in& operator=(const drawing_in&) = delete;
+
+private:
+    input_format saved_;
+};
+/// A law's range bound in the current format (see above): b, or b / 8 for
+/// |b| >= 100 in binary32.
+int range_bound(int b);
+/// The unit roundoff of the current format, 2^-53 or 2^-24: the rounding of an
+/// input a law builds itself (the "2^-53" terms of the laws' tolerances).
+double input_u();
+/// x rounded to the current format (identity in binary64): inputs a law
+/// computes itself must be rounded before the law reads them as exact.
+double to_input(double x);
+quat_in to_input(const quat_in& q);
+vec_in to_input(const vec_in& v);
+mat_in to_input(const mat_in& m);
+
+/// [0, 1) in steps of 2^-53 (k 2^-53, k uniform; shrinks to 0); 2^-24 in binary32.
 rc::Gen<double> fraction();
 /// 2^e, e uniform in [lo, hi] (shrinks towards e = 0, or the end nearer to it).
+/// In every generator, lo and hi are range bounds (range_bound).
 rc::Gen<double> power_of_two(int lo, int hi);
 
 /// Uniform on S^3 (Shoemake's subgroup algorithm), either sign; shrinks to the identity.

@@ -75,7 +75,8 @@ struct algebra : law_base<Ops> {
     /// follow the convention's table: Hamilton i j = k, Shuster i j = -k (eqs. 1, 6).
     static void product_basis_rules(const Ops& ops) {
         const int i = *rc::gen::inRange(0, 4).as("i"), j = *rc::gen::inRange(0, 4).as("j");
-        const int ea = *rc::gen::inRange(-500, 501).as("ea"), eb = *rc::gen::inRange(-500, 501).as("eb");
+        const int lo = gen::range_bound(-500), hi = gen::range_bound(500) + 1;
+        const int ea = *rc::gen::inRange(lo, hi).as("ea"), eb = *rc::gen::inRange(lo, hi).as("eb");
         const bool na = *rc::gen::arbitrary<bool>().as("na"), nb = *rc::gen::arbitrary<bool>().as("nb");
         double ca[4] = {0, 0, 0, 0}, cb[4] = {0, 0, 0, 0};
         ca[i] = std::ldexp(na ? -1.0 : 1.0, ea), cb[j] = std::ldexp(nb ? -1.0 : 1.0, eb);
@@ -95,8 +96,10 @@ struct algebra : law_base<Ops> {
         const int kind = *rc::gen::inRange(0, 3).as("kind");
         quat_in b = *gen::quaternion(-250, 250, 40).as("b");
         if (kind == 1) {  // a commuting partner: [s, 2^k vec a] (exactly parallel)
-            const int k = *rc::gen::inRange(-100, 101).as("k");
-            b = {b.w, std::ldexp(a.x, k), std::ldexp(a.y, k), std::ldexp(a.z, k)};
+            const int k = *rc::gen::inRange(gen::range_bound(-100), gen::range_bound(100) + 1).as("k");
+            // (in binary32 a subnormal component may round: b is then nearly
+            // parallel; the law holds for any b, it is only less pointed)
+            b = gen::to_input(quat_in{b.w, std::ldexp(a.x, k), std::ldexp(a.y, k), std::ldexp(a.z, k)});
         }
         const auto A = lift<R>(a), Bq = lift<R>(b);
         const quat<W> ab = widen<W>(ops.product(A, Bq)), ba = widen<W>(ops.product(Bq, A));

@@ -76,6 +76,7 @@ struct cover : law_base<Ops> {
                                            const auto m = ref::active_matrix(ref::normalize(lift<Wg>(q)));
                                            for (int i = 0; i < 3; ++i)
                                                for (int j = 0; j < 3; ++j) r.m.m[i][j] = static_cast<double>(m.m[i][j]);
+                                           r.m = gen::to_input(r.m);
                                            r.q = q;
                                            return r;
                                        })).as("matrix");
@@ -88,33 +89,35 @@ struct cover : law_base<Ops> {
     }
 
     /// from_matrix(to_matrix(q)) = +-q/|q| (rotation metric): to_matrix's entries
-    /// within B_m u, so ||M - R||_F <= 3 B_m u, the nearest rotation within
-    /// (pi / (2 sqrt 2)) 3 B_m u (1 + 2^-40) in angle, from_matrix within B_f u + d:
+    /// within B_m u, so ||M - R||_F <= p = 3 B_m u, the nearest rotation within
+    /// 2p / (2 - p) of R (Li), (pi / (2 sqrt 2)) 2p / (2 - p) in angle, from_matrix
+    /// within B_f u + d: (B_f + 1) u + (pi / (2 sqrt 2)) 2p / (2 - p) + d, about
     /// (B_f + 3.34 B_m + 1) u + d.
     static void quaternion_round_trip(const Ops& ops) {
         const auto q = *rc::gen::oneOf(gen::rotation(), gen::quaternion(-400, 400, 40)).as("q");
         const auto m = ops.to_matrix(lift<R>(q));
         const quat<W> back = widen<W>(ops.from_matrix(m));
         const W u = ops.u(), d = orthogonality_defect(widen<W>(m));
-        const W k = pi() / (W(2) * sqrt_w(W(2))) * W(3) * (W(1) + ldexp(W(1), -40));
+        const W p = W(3) * B("to_matrix") * u, nearest = pi() / (W(2) * sqrt_w(W(2))) * W(2) * p / (W(2) - p);
         const quat<W> want = ref::normalize(lift<W>(q));
-        require_within("from_matrix(to_matrix(q)) against +-q/|q|", rotation_error(back, want), (B("from_matrix") + k * B("to_matrix") + W(1)) * u + d,
+        require_within("from_matrix(to_matrix(q)) against +-q/|q|", rotation_error(back, want), (B("from_matrix") + W(1)) * u + nearest + d,
                        u, "(B_f + 3.34 B_m + 1) u + d", show(m) + " -> " + show(back));
     }
 
     /// At Shepperd's branch boundaries (two of |w|, |x|, |y|, |z| tied or k ulps
     /// apart as the largest), from_matrix(fl(R(q))) is unit and q's rotation:
-    /// the matrix was rounded to double, ||fl(R) - R||_F <= 3 * 2^-53, so its
-    /// nearest rotation is within (pi/(2 sqrt 2)) 3 * 2^-53 (1 + 2^-40) <= 3.34 * 2^-53
-    /// of R in angle (this is the input's rounding, not the implementation's u);
-    /// with the budget: (B_f + 1) u + 3.34 * 2^-53 + d.
+    /// the matrix was rounded to the input format, ||fl(R) - R||_F <= 3 v (v = 2^-53;
+    /// binary32: 2^-24, through double: (1 + 2^-30) of it), so its nearest rotation
+    /// is within (pi/(2 sqrt 2)) 3 v (1 + 2^-29) <= 3.34 v of R in angle (this is the
+    /// input's rounding, not the implementation's u); with the budget:
+    /// (B_f + 1) u + 3.34 v + d.
     static void shepperd_boundaries(const Ops& ops) {
         const auto c = *gen::shepperd_boundary_matrix().as("c");
         RC_CLASSIFY(c.branch == 0, "tie with w");
         const quat<W> got = widen<W>(ops.from_matrix(lift<R>(c.m)));
         const W u = ops.u(), d = orthogonality_defect(lift<W>(c.m));
         require_within("from_matrix at a Shepperd boundary against q", rotation_error(got, of_active_matrix(ops, c.q)),
-                       (B("from_matrix") + W(1)) * u + W(334) / W(100) * ldexp(W(1), -53) + d, u, "(B_f + 1) u + 3.34 2^-53 + d", show(got));
+                       (B("from_matrix") + W(1)) * u + W(334) / W(100) * W(gen::input_u()) + d, u, "(B_f + 1) u + 3.34 v + d", show(got));
     }
 
     /// For M = R + E (||E||_F <= p, from 2^-52 to 3 * 2^-6) the error of

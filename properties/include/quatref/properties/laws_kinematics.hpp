@@ -44,7 +44,9 @@ struct kinematics : law_base<Ops> {
     /// n steps at a constant rate equal the closed form q (.) exp([0, n dt w / 2]).
     /// Each step is within b = (B_pr + 2 |w| dt) u |q_k| per component (2-norm
     /// 2b), and the exact step is a norm-preserving right multiplication, so the
-    /// errors add without growth: within 2 n b |q| (1 + 2^-30) — linear in n.
+    /// errors add, each on an iterate of norm at most |q| (1 + 2 b u)^k: within
+    /// 2 n b u |q| e^(2 n b u) <= 2 n b u |q| (1 + 4 n b u) — linear in n (the
+    /// factor is at least 1 + 2^-30, the margin this law had in binary64 only).
     static void propagate_constant_rate(const Ops& ops) {
         const auto q = *gen::rotation().as("q");
         const auto w = *gen::angular_rate(-20, 3).as("w");
@@ -55,7 +57,7 @@ struct kinematics : law_base<Ops> {
         const vec3<W> ww = lift<W>(w);
         const quat<W> want = ref::hamilton(lift<W>(q), ref::from_rotation_vector(W(n) * W(dt) * ww));
         const W u = ops.u(), b = B("propagate") + W(2) * ref::length(ww) * W(dt);
-        const W tol = W(2) * W(n) * b * u * ref::norm(lift<W>(q)) * (W(1) + ldexp(W(1), -30));
+        const W tol = W(2) * W(n) * b * u * ref::norm(lift<W>(q)) * (W(1) + max_w(ldexp(W(1), -30), W(4) * W(n) * b * u));
         require_within(std::to_string(n) + " steps of propagate against the closed form", max_diff(widen<W>(x), want), tol, u,
                        "2 n (B_pr + 2 |w| dt) u |q|", show(x));
     }
@@ -69,9 +71,12 @@ struct kinematics : law_base<Ops> {
     /// T h^2 (|w''|/24 + |w x w'|/12), with |w''| = W^3 sin a and
     /// |w x w'| = W^3 sin a sqrt(4 sin^4(a/2) + sin^2 a) — leading order, with 25%
     /// for the O((W h)^2) relative remainder at W h <= 1/8 — plus rounding: each step
-    /// within 2 b u (b = B_pr + 2|w|h) and the rate rounded to double (2^-53 relative,
-    /// |w| h 2^-53 in angle). The observed order log2(e(h)/e(h/2)) must be 2 +- 0.2
-    /// at h = 1/64, 1/128, 1/256 (truncation then dominates rounding by 10^3 or more).
+    /// within 2 b u (b = B_pr + 2|w|h), the rate rounded to the input format (v =
+    /// 2^-53 relative, binary32 2^-24: |w| h v in angle), and the start rounded (8 v).
+    /// The observed order log2(e(h)/e(h/2)) must be 2 +- 0.2 at h = 1/64, 1/128,
+    /// 1/256 where truncation dominates rounding by 10^3 or more at all three (in
+    /// binary64 always; in binary32 rarely, the case is then classified and only
+    /// the bounds are checked).
     static void propagate_coning_convergence(const Ops& ops) {
         const double fa = *gen::fraction().as("fa"), fo = *gen::fraction().as("fo");
         const W alpha = W(1) / W(5) + W(fa), big_omega = W(1) + W(7) * W(fo);  // a in [0.2, 1.2), W in [1, 8) rad/s
@@ -88,23 +93,28 @@ struct kinematics : law_base<Ops> {
         const W u = ops.u(), wn = ref::length(rate(W(0)));
         const quat<W> exact_end = attitude(W(1));
         W err[3];
+        bool truncation_dominates = true;
         for (int level = 0; level < 3; ++level) {
             const int n = 64 << level;
             const double h = 1.0 / n;
             const quat<W> q0 = attitude(W(0));
-            quat<R> q = lift<R>(quat_in{static_cast<double>(q0.w), static_cast<double>(q0.x), 0, 0});
+            quat<R> q = lift<R>(gen::to_input(quat_in{static_cast<double>(q0.w), static_cast<double>(q0.x), 0, 0}));
             for (int k = 0; k < n; ++k) {
                 const vec3<W> wm = rate((W(k) + W(1) / W(2)) * W(h));
-                const vec_in wd{static_cast<double>(wm.x), static_cast<double>(wm.y), static_cast<double>(wm.z)};
+                const vec_in wd = gen::to_input(vec_in{static_cast<double>(wm.x), static_cast<double>(wm.y), static_cast<double>(wm.z)});
                 q = ops.propagate(q, lift<R>(wd), R(h));
             }
             err[level] = rotation_angle_between(widen<W>(q), exact_end);
             const W b = B("propagate") + W(2) * wn * W(h);
-            const W rounding = W(n) * (W(4) * b * u + W(2) * wn * W(h) * ldexp(W(1), -53)) + ldexp(W(1), -50);
-            const W bound = W(5) / W(4) * lead * W(h) * W(h) + rounding;
+            const W v_in(gen::input_u());
+            const W rounding = W(n) * (W(4) * b * u + W(2) * wn * W(h) * v_in) + W(8) * v_in;
+            const W truncation = W(5) / W(4) * lead * W(h) * W(h), bound = truncation + rounding;
+            truncation_dominates = truncation_dominates && truncation >= W(1000) * rounding;
             require_within("coning, " + std::to_string(n) + " steps of 1/" + std::to_string(n) + " s: angle error against T h^2 (|w''|/24 + |w x w'|/12)",
                            err[level], bound, u, "1.25 T h^2 (...) + rounding", show(q));
         }
+        RC_CLASSIFY(!truncation_dominates, "rounding comparable to truncation: order not checked");
+        if (!truncation_dominates) return;
         for (int level = 0; level < 2; ++level) {
             using std::log2;
             const W p = log2(err[level] / err[level + 1]);

@@ -62,29 +62,29 @@ struct rotation : law_base<Ops> {
 
     /// A non-unit q rotates as q/|q| (reference/CONVENTIONS.md): rotate(l q, v) =
     /// rotate(q, v) within 2 B_r u |v|, to_matrix(l q) = to_matrix(q) within 2 B_m u,
-    /// plus the rounding of l q to double (inputs are doubles): each component within
-    /// 2^-53 relative moves the direction by 2 * 2^-53 and the rotation by 4 * 2^-53.
+    /// plus the rounding of l q to the input format: each component within
+    /// v = 2^-53 relative (binary32: 2^-24) moves the direction by 2 v and the rotation by 4 v.
     static void rotation_ignores_norm(const Ops& ops) {
         const auto q = *gen::rotation().as("q");
         const auto v = *gen::vector(-400, 400).as("v");
         const double f = *gen::fraction().as("f");
-        const int e = *rc::gen::inRange(-400, 401).as("e");
+        const int e = *rc::gen::inRange(gen::range_bound(-400), gen::range_bound(400) + 1).as("e");
         const bool neg = *rc::gen::arbitrary<bool>().as("neg");
         const double l = std::ldexp((neg ? -1 : 1) * (1 + f), e);
-        const quat_in lq{l * q.w, l * q.x, l * q.y, l * q.z};
+        const quat_in lq = gen::to_input(quat_in{l * q.w, l * q.x, l * q.y, l * q.z});
         const auto Q = lift<R>(q), LQ = lift<R>(lq);
         const auto V = lift<R>(v);
-        const W u = ops.u(), s = ref::length(lift<W>(v));
+        const W u = ops.u(), s = ref::length(lift<W>(v)), v_in(gen::input_u());
         if (ops.has("rotate")) {
             const vec3<W> a = widen<W>(ops.rotate(LQ, V)), b = widen<W>(ops.rotate(Q, V));
             require_within("rotate(l q, v) against rotate(q, v)", max_diff(a, b),
-                           (W(2) * B("rotate") * u + W(4) * ldexp(W(1), -53)) * s + ops.underflow() * s, u, "2 B_r u |v| + 4 2^-53 |v|",
+                           (W(2) * B("rotate") * u + W(4) * v_in) * s + ops.underflow() * s, u, "2 B_r u |v| + 4 v |v|",
                            show(a) + " vs " + show(b));
         }
         if (ops.has("to_matrix")) {
             const mat3<W> a = widen<W>(ops.to_matrix(LQ)), b = widen<W>(ops.to_matrix(Q));
             require_within("to_matrix(l q) against to_matrix(q)", max_diff(a, b),
-                           W(2) * B("to_matrix") * u + W(4) * ldexp(W(1), -53) + ops.underflow(), u, "2 B_m u + 4 2^-53",
+                           W(2) * B("to_matrix") * u + W(4) * v_in + ops.underflow(), u, "2 B_m u + 4 v",
                            show(a) + " vs " + show(b));
         }
     }
@@ -99,7 +99,7 @@ struct rotation : law_base<Ops> {
         const double f = *gen::fraction().as("f");
         const int kind = *rc::gen::inRange(0, 3).as("kind");
         // The angle: uniform in [-4 pi, 4 pi), or near 0 or pi (f is then small).
-        const double angle = kind == 0 ? 12.566370614359172 * (2 * f - 1) : kind == 1 ? std::ldexp(f, -20) : 3.141592653589793 - std::ldexp(f, -20);
+        const double angle = gen::to_input(kind == 0 ? 12.566370614359172 * (2 * f - 1) : kind == 1 ? std::ldexp(f, -20) : 3.141592653589793 - std::ldexp(f, -20));
         const auto q = ops.from_axis_angle(lift<R>(n), R(angle));
         const auto back = ops.to_axis_angle(q);
         const W u = ops.u(), bt = B("to_axis_angle");
@@ -141,11 +141,11 @@ struct rotation : law_base<Ops> {
     static void log_exp_round_trip(const Ops& ops) {
         const double fs = *gen::fraction().as("scalar fraction");
         const int es = *rc::gen::inRange(-30, 4).as("scalar exponent");
-        const double s = std::ldexp(fs * 2 - 1, es);
+        const double s = gen::to_input(std::ldexp(fs * 2 - 1, es));
         const auto d = *gen::vector(-40, 0).as("d");  // |d| < 2
         const W dn = ref::length(lift<W>(d));
         const double k = dn > W(1.5) ? 1.5 / static_cast<double>(dn) : 1.0;  // |vec x| <= 1.5 < pi/2
-        const quat_in x{s, d.x * k, d.y * k, d.z * k};
+        const quat_in x = gen::to_input(quat_in{s, d.x * k, d.y * k, d.z * k});
         const auto back = ops.log(ops.exp(lift<R>(x)));
         const quat<W> xw = lift<W>(x), bw = widen<W>(back);
         const W u = ops.u(), v = ref::length(xw.vec());
@@ -191,7 +191,7 @@ struct rotation : law_base<Ops> {
             const int k = *rc::gen::inRange(20, 51).as("k");
             const quat<W> aw = lift<W>(a), step = ref::from_rotation_vector(ldexp(W(1), -k) * unit_vec(lift<W>(n)));
             const quat<W> bw = ref::hamilton(aw, step);
-            b = {static_cast<double>(bw.w), static_cast<double>(bw.x), static_cast<double>(bw.y), static_cast<double>(bw.z)};
+            b = gen::to_input(quat_in{static_cast<double>(bw.w), static_cast<double>(bw.x), static_cast<double>(bw.y), static_cast<double>(bw.z)});
         }
         const double t = *gen::fraction().as("t");
         const quat<W> s = widen<W>(ops.slerp(lift<R>(a), lift<R>(b), R(t)));
@@ -207,11 +207,12 @@ struct rotation : law_base<Ops> {
     /// depend on b's sign): 2 (B_s + 11 |t|) u. Where a and b are orthogonal as
     /// 4-vectors both arcs are equally short (the vectors' EitherArcAtOrthogonal):
     /// the sign of a.b decides, and an implementation computes it within a few u,
-    /// so for |a.b| <= 2^-40 |a||b| either arc is accepted (the case is classified).
+    /// so for |a.b| <= 2^13 v |a||b| either arc is accepted (the case is classified;
+    /// v the input format's unit roundoff: 2^-40 in binary64).
     static void slerp_ignores_sign(const Ops& ops) {
         const auto a = *gen::rotation().as("a"), b = *gen::rotation().as("b");
         const double t = *gen::fraction().as("t");
-        const bool ambiguous = abs_w(W(ref::dot4(unit(lift<W>(a)), unit(lift<W>(b))))) <= ldexp(W(1), -40);
+        const bool ambiguous = abs_w(W(ref::dot4(unit(lift<W>(a)), unit(lift<W>(b))))) <= W(8192) * W(gen::input_u());
         RC_CLASSIFY(ambiguous, "orthogonal inputs: either arc");
         if (ambiguous) return;
         const auto A = lift<R>(a), Bq = lift<R>(b), NB = lift<R>(quat_in{-b.w, -b.x, -b.y, -b.z});

@@ -45,6 +45,9 @@ struct axis_angle_of {
 };
 
 /// A quatref::vec::subject in double (inputs and outputs scalar-first, row-major).
+/// A subject that declares binary32 is held to float's unit roundoff, and the
+/// laws draw binary32 inputs for it (generators.hpp, "the format the inputs
+/// are drawn in").
 class subject_ops {
 public:
     using real = double;
@@ -54,11 +57,13 @@ public:
     explicit subject_ops(vec::subject& s);
     std::string name() const { return s_->name(); }
     vec::convention_spec convention() const { return conv_; }
-    wide u() const { return ldexp(wide(1), -53); }
+    wide u() const { return ldexp(wide(1), conv_.single() ? -24 : -53); }
     /// Every rounding that underflows adds at most 2^-1075 absolutely; the
     /// properties keep every partial result's scale above 2^-900, so each such
     /// error is below 2^-175 relative, and a few dozen of them below 2^-160.
-    wide underflow() const { return ldexp(wide(1), -160); }
+    /// binary32: at most 2^-150 absolutely, scales above 2^-112.5 (the range
+    /// bounds divided by 8), each below 2^-37.5 relative, a few dozen below 2^-32.
+    wide underflow() const { return ldexp(wide(1), conv_.single() ? -32 : -160); }
     bool has(const std::string& op) const;
 
     quat<double> add(const quat<double>& a, const quat<double>& b) const;
