@@ -133,7 +133,7 @@ std::string hex_values(const vec::values& vs) {
 
 bool command_succeeds(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()) == 0; }
 
-const std::set<std::string> kOwnSubjects = {"reference-double", "naive", "fast", "fast-accurate", "fast-batch"};
+const std::set<std::string> kOwnSubjects = {"reference-double", "reference-float", "naive", "fast", "fast-accurate", "fast-batch"};
 
 /// The failures of one operation, shrunk: the first failure of each distinct
 /// (failure kind, flags) class, at most four, duplicates of a result dropped.
