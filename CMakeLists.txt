@@ -14,8 +14,24 @@ if(QUATREF_CCACHE)
 endif()
 
 option(QUATREF_WERROR "Treat warnings as errors" ON)
+
+# QUATREF_SANITIZE=address,undefined builds everything with those sanitizers
+# (CI runs the whole suite so: .ci/run). A UBSan report is fatal, not a warning.
+set(QUATREF_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+if(QUATREF_SANITIZE)
+  add_compile_options(-fsanitize=${QUATREF_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${QUATREF_SANITIZE})
+endif()
 add_library(quatref_warnings INTERFACE)
 target_compile_options(quatref_warnings INTERFACE -Wall -Wextra $<$<BOOL:${QUATREF_WERROR}>:-Werror>)
+
+# QUATREF_FUZZ=ON (clang): coverage instrumentation and ASan + UBSan for every
+# target, and the libFuzzer harnesses of tools/fuzz (tools/fuzz/run).
+option(QUATREF_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
+if(QUATREF_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 add_subdirectory(reference)

@@ -40,6 +40,7 @@ add_test(NAME cli.bad_option_is_usage_error
 set_tests_properties(cli.selftest_passes cli.gate_passes cli.unknown_command_is_usage_error cli.bad_option_is_usage_error
   PROPERTIES LABELS cli)
 
+quatref_add_test(vectors_protocol_parse_test LABEL unit SOURCES vectors_protocol_parse_test.cpp LIBS quatref::vectors)
 quatref_add_test(vectors_numbers_test LABEL unit
   SOURCES vectors_numbers_test.cpp LIBS quatref::vectors)
 quatref_add_test(subjects_test LABEL unit

@@ -2,6 +2,7 @@
 // their formulas are known to break and pass everywhere else; malformed vector
 // files are errors that name the file and the test; reports are well formed.
 #include <check.hpp>
+#include <manifest.hpp>
 #include <expectations.hpp>
 #include <builtin_adapters.hpp>
 #include <numbers.hpp>
@@ -153,6 +154,67 @@ TEST_F(MalformedVectors, WrongShapesAndFieldsAreNamed) {
 TEST_F(MalformedVectors, EmptyFolderAndMissingPathAreErrors) {
     EXPECT_THROW(vector_files(dir), vector_file_error);
     EXPECT_THROW(vector_files(dir / "nope"), vector_file_error);
+}
+TEST_F(MalformedVectors, EmptyFileAndMissingFormatVersion) {
+    write_file_atomically(dir / "empty.json", "");
+    EXPECT_NE(error_of(dir / "empty.json").find("empty.json: not valid JSON"), std::string::npos) << error_of(dir / "empty.json");
+    const std::string e = error_of(edited("nover.json", "\"format_version\": 1,", ""));
+    EXPECT_NE(e.find("nover.json"), std::string::npos) << e;
+    EXPECT_NE(e.find("format_version"), std::string::npos) << e;
+}
+TEST_F(MalformedVectors, DuplicateTestIdsAreRefusedNamingBothFiles) {
+    // The same file twice: every id appears twice in the run.
+    const fs::path a = edited("a.json", "\"format\"", "\"format\""), b = edited("b.json", "\"format\"", "\"format\"");
+    auto s = make_builtin_subject("naive");
+    try {
+        run_check(*s, {a, b});
+        FAIL() << "no error";
+    } catch (const vector_file_error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("b.json"), std::string::npos) << m;
+        EXPECT_NE(m.find("duplicate test id (also in " + a.string() + ")"), std::string::npos) << m;
+    }
+}
+TEST_F(MalformedVectors, AManifestMismatchIsRefusedBeforeAnyTestIsRead) {
+    // A folder with the committed product.json and a manifest of it: accepted;
+    // then the file edited, an unlisted file added, a listed one removed, a
+    // malformed manifest line: each refused, naming the file (or the line).
+    std::ifstream in(committed / "product.json", std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    write_file_atomically(dir / "product.json", text);
+    const std::string line = sha256_hex(text) + "  product.json\n";
+    write_file_atomically(dir / "MANIFEST.sha256", line);
+    EXPECT_EQ(vector_files(dir).size(), 1u);
+    auto message = [&] {
+        try {
+            vector_files(dir);
+        } catch (const vector_file_error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    write_file_atomically(dir / "product.json", text + " ");
+    EXPECT_NE(message().find("product.json: does not match"), std::string::npos) << message();
+    write_file_atomically(dir / "product.json", text);
+    write_file_atomically(dir / "extra.json", text);
+    EXPECT_NE(message().find("extra.json: not listed in"), std::string::npos) << message();
+    fs::remove(dir / "extra.json");
+    write_file_atomically(dir / "MANIFEST.sha256", line + sha256_hex("x") + "  gone.json\n");
+    EXPECT_NE(message().find("gone.json: listed in"), std::string::npos) << message();
+    write_file_atomically(dir / "MANIFEST.sha256", line + "not a line\n");
+    EXPECT_NE(message().find("MANIFEST.sha256:2: not a sha256sum line"), std::string::npos) << message();
+    write_file_atomically(dir / "MANIFEST.sha256", line + line);
+    EXPECT_NE(message().find("listed twice"), std::string::npos) << message();
+    // The committed folder matches its manifest (vector_files checks it on every run).
+    EXPECT_NO_THROW(vector_files(committed));
+}
+TEST(Sha256, KnownAnswersOfFips180) {
+    EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+    EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+              "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");  // 56 bytes: the length needs a second block
+    EXPECT_EQ(sha256_hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+    EXPECT_EQ(sha256_hex(std::string(64, 'a')), "ffe054fe7ae0cb6dc65c3af9b61d5209f439851db43d0ba5997337df154668eb");
 }
 
 // ---- reports -----------------------------------------------------------------

@@ -1,4 +1,5 @@
 #include "check.hpp"
+#include "manifest.hpp"
 
 #include "numbers.hpp"
 
@@ -219,6 +220,7 @@ std::vector<std::filesystem::path> vector_files(const std::filesystem::path& pat
             if (e.path().extension() == ".json" && e.is_regular_file() && e.path().filename() != "schema.json")
                 out.push_back(e.path());
         std::sort(out.begin(), out.end());
+        verify_manifest(path, out);  // before a single test is read (manifest.hpp)
     } else if (std::filesystem::exists(path)) {
         out.push_back(path);
     } else {
@@ -233,6 +235,7 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
     rep.subject = s.name();
     rep.version = s.version();
     rep.convention = s.convention();
+    std::map<std::string, std::string> seen_ids;  // id -> its file: ids are unique across the run
     for (const auto& path : files) {
         const std::string file = path.string();
         std::ifstream in(path, std::ios::binary);
@@ -278,6 +281,8 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
             for (const json& t : tests) {
                 ++rep.tests_seen;
                 const std::string id = str_field(t, "id", file, "");
+                if (const auto [it, fresh] = seen_ids.emplace(id, file); !fresh)
+                    bad(file, id, "duplicate test id (also in " + it->second + ")");
                 const json& flags_j = field(t, "flags", file, id);
                 if (!flags_j.is_array()) bad(file, id, "\"flags\" is not an array");
                 std::vector<std::string> flags;

@@ -58,38 +58,9 @@ public:
             stop(false);
             return {call_result::status::broken, {}, why};
         }
-        if (answer == "unsupported") return {call_result::status::unsupported, {}, {}};
-        if (answer.rfind("error", 0) == 0 && (answer.size() == 5 || answer[5] == ' '))
-            return {call_result::status::error, {}, answer.size() > 6 ? answer.substr(6) : "error"};
-        if (answer.rfind("ok", 0) == 0 && (answer.size() == 2 || answer[2] == ' ')) {
-            std::istringstream is(answer.substr(2));
-            std::vector<double> nums;
-            std::string tok;
-            try {
-                while (is >> tok) nums.push_back(parse_hex(tok));
-            } catch (const std::invalid_argument& e) {
-                stop(false);
-                return {call_result::status::broken, {}, std::string("garbage answer: ") + e.what()};
-            }
-            std::size_t need = 0;
-            for (const auto& o : info.outputs) need += size_of(o.second);
-            if (nums.size() != need) {
-                stop(false);
-                return {call_result::status::broken, {},
-                        "garbage answer: " + std::to_string(nums.size()) + " numbers, " + op + " has " +
-                            std::to_string(need)};
-            }
-            values out;
-            std::size_t k = 0;
-            for (const auto& o : info.outputs) {
-                std::vector<double> v(nums.begin() + static_cast<long>(k), nums.begin() + static_cast<long>(k + size_of(o.second)));
-                k += size_of(o.second);
-                out.push_back(o.second == kind::quat ? from_storage(opt_.convention.storage, v) : v);
-            }
-            return {call_result::status::ok, std::move(out), {}};
-        }
-        stop(false);
-        return {call_result::status::broken, {}, "garbage answer: \"" + answer.substr(0, 80) + "\""};
+        call_result r = parse_answer(info, opt_.convention.storage, answer);
+        if (r.st == call_result::status::broken) stop(false);  // garbage: the subject is restarted
+        return r;
     }
 
 private:
@@ -118,11 +89,7 @@ private:
             stop(false);
             throw std::runtime_error("subject '" + opt_.command + "' did not greet: " + why);
         }
-        std::istringstream is(hello);
-        std::string word;
-        is >> word >> name_;
-        std::getline(is >> std::ws, version_);
-        if (word != "hello" || name_.empty()) {
+        if (!parse_hello(hello, name_, version_)) {
             stop(false);
             throw std::runtime_error("subject '" + opt_.command + "' greeted with \"" + hello.substr(0, 80) +
                                      "\", expected \"hello NAME VERSION\"");
@@ -214,6 +181,46 @@ private:
 }  // namespace
 
 std::unique_ptr<subject> make_exec_subject(const exec_options& opt) { return std::make_unique<exec_subject>(opt); }
+
+call_result parse_answer(const operation_info& info, const std::string& storage, const std::string& answer) {
+    if (answer == "unsupported") return {call_result::status::unsupported, {}, {}};
+    if (answer.rfind("error", 0) == 0 && (answer.size() == 5 || answer[5] == ' '))
+        return {call_result::status::error, {}, answer.size() > 6 ? answer.substr(6) : "error"};
+    if (answer.rfind("ok", 0) != 0 || (answer.size() != 2 && answer[2] != ' '))
+        return {call_result::status::broken, {}, "garbage answer: \"" + answer.substr(0, 80) + "\""};
+    std::istringstream is(answer.substr(2));
+    std::vector<double> nums;
+    std::string tok;
+    std::size_t need = 0;
+    for (const auto& o : info.outputs) need += size_of(o.second);
+    try {
+        // (at most need + 1 numbers are read: an enormous answer is refused as soon as it is too long)
+        while (nums.size() <= need && is >> tok) nums.push_back(parse_hex(tok));
+    } catch (const std::invalid_argument& e) {
+        return {call_result::status::broken, {}, std::string("garbage answer: ") + e.what()};
+    }
+    if (nums.size() != need)
+        return {call_result::status::broken, {},
+                "garbage answer: " + std::string(nums.size() > need ? "more than " + std::to_string(need) : std::to_string(nums.size())) +
+                    " numbers, " + info.name + " has " + std::to_string(need)};
+    values out;
+    std::size_t k = 0;
+    for (const auto& o : info.outputs) {
+        std::vector<double> v(nums.begin() + static_cast<long>(k), nums.begin() + static_cast<long>(k + size_of(o.second)));
+        k += size_of(o.second);
+        out.push_back(o.second == kind::quat ? from_storage(storage, v) : v);
+    }
+    return {call_result::status::ok, std::move(out), {}};
+}
+
+bool parse_hello(const std::string& line, std::string& name, std::string& version) {
+    std::istringstream is(line);
+    std::string word;
+    name.clear(), version.clear();
+    is >> word >> name;
+    std::getline(is >> std::ws, version);
+    return word == "hello" && !name.empty();
+}
 
 convention_spec parse_convention(const std::string& spec) {
     convention_spec c;

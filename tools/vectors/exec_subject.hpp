@@ -2,6 +2,7 @@
 // text protocol of tools/PROTOCOL.md over its stdin and stdout.
 #pragma once
 
+#include "catalogue.hpp"
 #include "subject.hpp"
 
 #include <memory>
@@ -19,6 +20,15 @@ struct exec_options {
 /// Starts the subject and performs the handshake; throws std::runtime_error
 /// if it cannot be started or does not greet correctly.
 std::unique_ptr<subject> make_exec_subject(const exec_options& opt);
+
+/// An answer line of the protocol read as a result: "ok" and exactly the
+/// operation's number of hex floats (quaternions reordered from `storage` to
+/// scalar-first), "error MESSAGE", "unsupported"; anything else is `broken`
+/// with a message that says why ("garbage answer: ..."). A NaN or infinity in
+/// an ok answer is an answer (the vectors judge it), not a protocol error.
+call_result parse_answer(const operation_info& op, const std::string& storage, const std::string& line);
+/// The greeting "hello NAME VERSION..." (false when the line is not one).
+bool parse_hello(const std::string& line, std::string& name, std::string& version);
 
 /// Parses a convention given as words in any order, separated by ',' '/' or
 /// spaces: hamilton|shuster, active|passive, scalar_first|scalar_last
