@@ -28,7 +28,7 @@ def check(cond, what):
 def run(*args):
     out = os.path.join(scratch, "report.json")
     p = subprocess.run([quatref, "check", *args, "--json", out, "--quiet"], capture_output=True, text=True, timeout=600)
-    report = json.load(open(out)) if os.path.exists(out) and p.returncode in (0, 1) else None
+    report = json.load(open(out)) if os.path.exists(out) and p.returncode in (0, 1, 2) else None
     if os.path.exists(out):
         os.remove(out)
     return p, report
@@ -53,7 +53,9 @@ t0 = time.time()
 p, r = run("--exec", cmd, "--timeout", "1", "--vectors", f"{src}/vectors/norm.json")
 p2, r2 = run("--exec", cmd, "--timeout", "1", "--vectors", f"{src}/vectors/algebra.json")
 elapsed = time.time() - t0
-check(p.returncode == 1 and p2.returncode == 1, "misbehaving subject fails the gate")
+check(p.returncode == 2 and p2.returncode == 2, f"misbehaving subject: exit 2 ({p.returncode}, {p2.returncode})")
+check("broke the protocol on 2 tests" in p.stderr and "norm.json test " in p.stderr,
+      f"a one-line message names the count and the first test: {p.stderr}")
 fails = (r["failures"] if r else []) + (r2["failures"] if r2 else [])
 whats = [f["what"] for f in fails]
 check(sum("crashed" in w for w in whats) == 1, f"one crash reported: {whats}")

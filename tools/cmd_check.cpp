@@ -64,6 +64,14 @@ int cmd_check(int argc, char** argv) {
                         f.what.c_str(), f.inputs.c_str());
         }
     }
+    // A subject that crashed, hung or answered garbage is not a verdict on its
+    // numbers: the check went on (restarting it) and reported every test, but
+    // the run is an error of the subject's harness, exit 2.
+    if (rep.broken > 0) {
+        std::fprintf(stderr, "quatref check: the subject broke the protocol on %ld test%s (restarted each time); first: %s\n",
+                     rep.broken, rep.broken == 1 ? "" : "s", rep.first_broken.c_str());
+        return 2;
+    }
     return rep.failed() > 0 ? 1 : 0;
 }
 

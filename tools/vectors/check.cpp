@@ -378,6 +378,8 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
                         }
                     }
                 }
+                if (cr.st == call_result::status::broken && rep.broken++ == 0)
+                    rep.first_broken = file + " test " + id + ": " + cr.message;
                 const bool measured =
                     res != result::invalid && cr.st == call_result::status::ok && cr.outputs.size() == op->outputs.size();
                 for (cell* c : targets) {
@@ -399,6 +401,8 @@ void merge_into(check_report& total, const check_report& part, std::size_t max_f
     total.files += part.files;
     total.tests_seen += part.tests_seen;
     total.tests_skipped_convention += part.tests_skipped_convention;
+    if (total.broken == 0) total.first_broken = part.first_broken;
+    total.broken += part.broken;
     for (const auto& [key, flags] : part.cells)
         for (const auto& [flag, c] : flags) {
             cell& t = total.cells[key][flag];

@@ -53,6 +53,11 @@ struct check_report {
     /// key: operation + " [" + convention + "]", then flag ("*" for all).
     std::map<std::string, std::map<std::string, cell>> cells;
     std::vector<failure> failures;  ///< every failure
+    /// Tests where the subject broke the protocol (crashed, hung, answered
+    /// garbage: call_result::status::broken), and the first of them as
+    /// "FILE test ID: why". They are failures too; `quatref check` exits 2.
+    long broken = 0;
+    std::string first_broken;
     long failed() const;
     long run() const;
 };
