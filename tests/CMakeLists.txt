@@ -89,6 +89,12 @@ add_test(NAME cli.check_with_no_test_of_its_convention_exits_2
     $<TARGET_FILE:quatref_cli> ${CMAKE_CURRENT_BINARY_DIR}/binary32_only)
 set_tests_properties(cli.check_passes_within_budget cli.check_failure_exits_1 cli.check_bad_vectors_exits_2
   cli.check_unknown_subject_exits_2 cli.check_with_no_test_of_its_convention_exits_2 PROPERTIES LABELS cli)
+# tools/ERRORS.md's table end to end: every class of bad input exits 2 with one
+# line naming the file (and line or test id), and leaves no output file.
+add_test(NAME cli.bad_input_is_refused_in_one_line
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cli_test.sh $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/bad_input_scratch)
+set_tests_properties(cli.bad_input_is_refused_in_one_line PROPERTIES LABELS cli)
 add_test(NAME vectors.schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vectors_schema_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors.schema PROPERTIES LABELS vectors)
 add_test(NAME vectors.check_exec COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_exec_test.py

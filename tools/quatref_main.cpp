@@ -165,10 +165,11 @@ int main(int argc, char** argv) {
         if (cmd == "gate") return quatref::cli::cmd_gate(argc - 2, argv + 2);
         if (cmd == "props") return quatref::cli::cmd_props(argc - 2, argv + 2);
         if (cmd == "audit") return quatref::cli::cmd_audit(argc - 2, argv + 2);
-        std::fprintf(stderr, "quatref: unknown command '%s'\n%s", cmd.c_str(), usage_text().c_str());
+        std::fprintf(stderr, "quatref: unknown command '%s' (quatref --help lists them)\n", cmd.c_str());
         return 2;
     } catch (const quatref::cli::usage_error& e) {
-        std::fprintf(stderr, "quatref %s: %s\n%s", cmd.c_str(), e.what(), usage_text().c_str());
+        // One line (a CI log shows the reason, not a page of usage); the usage is a --help away.
+        std::fprintf(stderr, "quatref %s: %s (quatref %s --help)\n", cmd.c_str(), e.what(), cmd.c_str());
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "quatref %s: error: %s\n", cmd.c_str(), e.what());

@@ -230,6 +230,170 @@ std::vector<std::filesystem::path> vector_files(const std::filesystem::path& pat
     return out;
 }
 
+namespace {
+
+/// One file of run_check (which see).
+void check_file(check_report& rep, subject& s, const std::filesystem::path& path,
+                std::map<std::string, std::string>& seen_ids, const test_observer& observe) {
+    const std::string file = path.string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) bad(file, "", "cannot be read");
+    json doc;
+    try {
+        doc = json::parse(in);
+    } catch (const json::exception& e) {
+        bad(file, "", std::string("not valid JSON: ") + e.what());
+    }
+    if (!doc.is_object() || doc.value("format", "") != "quatref-vectors")
+        bad(file, "", "not a quatref vector file (\"format\" must be \"quatref-vectors\")");
+    if (!doc.contains("format_version") || doc["format_version"] != 1)
+        bad(file, "", "unsupported format_version (this checker reads version 1)");
+    const json& groups = field(doc, "groups", file, "");
+    if (!groups.is_array()) bad(file, "", "\"groups\" is not an array");
+    ++rep.files;
+    for (const json& g : groups) {
+        const std::string opname = str_field(g, "operation", file, "");
+        const operation_info* op = nullptr;
+        try {
+            op = &operation(opname);
+        } catch (const std::invalid_argument& e) {
+            bad(file, "", e.what());
+        }
+        const json& cj = field(g, "convention", file, "");
+        convention_spec conv{str_field(cj, "product", file, ""), str_field(cj, "storage", file, ""),
+                             str_field(cj, "sense", file, "")};
+        if (cj.contains("precision")) {  // optional: binary64 when absent
+            conv.precision = str_field(cj, "precision", file, "");
+            if (conv.precision != "binary64" && conv.precision != "binary32")
+                bad(file, "", "group " + opname + ": precision must be binary64 or binary32");
+        }
+        if (str_field(g, "metric", file, "") != name_of(op->m))
+            bad(file, "", "group " + opname + ": metric must be " + name_of(op->m));
+        const json& bj = field(g, "budget", file, "");
+        if (!bj.is_number()) bad(file, "", "group " + opname + ": \"budget\" is not a number");
+        const double group_budget = bj.get<double>();
+        const json& tests = field(g, "tests", file, "");
+        if (!tests.is_array()) bad(file, "", "group " + opname + ": \"tests\" is not an array");
+        const std::string key = opname + " [" + conv.str() + "]";
+        const bool run_it = matches(*op, conv, rep.convention);
+        for (const json& t : tests) {
+            ++rep.tests_seen;
+            const std::string id = str_field(t, "id", file, "");
+            if (const auto [it, fresh] = seen_ids.emplace(id, file); !fresh)
+                bad(file, id, "duplicate test id (also in " + it->second + ")");
+            const json& flags_j = field(t, "flags", file, id);
+            if (!flags_j.is_array()) bad(file, id, "\"flags\" is not an array");
+            std::vector<std::string> flags;
+            for (const auto& f : flags_j) {
+                if (!f.is_string()) bad(file, id, "a flag is not a string");
+                flags.push_back(f.get<std::string>());
+            }
+            const json& input_j = field(t, "input", file, id);
+            const values inputs =
+                parse_values(read_texts(input_j, op->inputs, "input", file, id), op->inputs, conv.storage, file, id);
+            result res;
+            try {
+                res = result_from(str_field(t, "result", file, id));
+            } catch (const std::invalid_argument& e) {
+                bad(file, id, e.what());
+            }
+            // The expected answers (parsed even when the subject skips them: a
+            // malformed file is an error whoever reads it).
+            std::vector<std::pair<values, std::vector<std::vector<mp>>>> answers;
+            auto read_answer = [&](const json& a) {
+                const auto et = read_texts(field(a, "expected", file, id), op->outputs, "expected", file, id);
+                const auto xt = read_texts(field(a, "exact", file, id), op->outputs, "exact", file, id);
+                answers.emplace_back(parse_values(et, op->outputs, conv.storage, file, id),
+                                     parse_exact(xt, op->outputs, conv.storage, file, id));
+            };
+            if (res == result::valid) read_answer(t);
+            if (res == result::acceptable) {
+                const json& alts = field(t, "alternatives", file, id);
+                if (!alts.is_array() || alts.empty()) bad(file, id, "\"alternatives\" must be a non-empty array");
+                for (const auto& a : alts) read_answer(a);
+            }
+            double scale = 1;
+            if (op->m == metric::normwise && res != result::invalid) {
+                try {
+                    scale = parse_hex(str_field(t, "scale", file, id));
+                } catch (const std::invalid_argument& e) {
+                    bad(file, id, e.what());
+                }
+                if (!(scale > 0)) bad(file, id, "\"scale\" must be positive");
+            }
+            double budget = group_budget;
+            if (t.contains("budget")) {
+                if (!t["budget"].is_number()) bad(file, id, "\"budget\" is not a number");
+                budget = t["budget"].get<double>();
+            }
+            if (!run_it) {
+                ++rep.tests_skipped_convention;
+                continue;
+            }
+
+            const call_result cr = s.call(opname, inputs);
+            const std::string inputs_text = input_j.dump();  // once per test, for witnesses and failures
+            std::vector<cell*> targets = {&rep.cells[key]["*"]};
+            for (const auto& f : flags) targets.push_back(&rep.cells[key][f]);
+            for (cell* c : targets) {
+                c->budget = std::max(c->budget, group_budget);
+                c->unit = op->m == metric::ulp ? "ulp" : "u";
+            }
+            if (cr.st == call_result::status::unsupported) {
+                for (cell* c : targets) ++c->not_available;
+                continue;
+            }
+            bool ok = false;
+            std::string what;
+            double err = 0;
+            long rounded_right = 0;  // components with zero error
+            if (res == result::invalid) {
+                ok = cr.st == call_result::status::error;
+                if (!ok)
+                    what = cr.st == call_result::status::broken ? "subject failed: " + cr.message
+                                                                : "accepted an input it must refuse";
+            } else if (cr.st == call_result::status::error) {
+                what = "refused a valid input: " + cr.message;
+            } else if (cr.st == call_result::status::broken) {
+                what = "subject failed: " + cr.message;
+            } else {
+                if (cr.outputs.size() != op->outputs.size()) {
+                    what = "answered with the wrong number of outputs";
+                } else {
+                    err = INFINITY;
+                    bool first = true;
+                    for (const auto& [rounded, exact_value] : answers) {
+                        const double e = measure(op->m, cr.outputs, exact_value, rounded, scale, conv.single());
+                        const long n = correctly_rounded_components(op->m, cr.outputs, rounded);
+                        if (first || e < err || (e == err && n > rounded_right)) err = e, rounded_right = n;
+                        first = false;
+                    }
+                    ok = err <= budget;
+                    if (!ok) {
+                        std::ostringstream os;
+                        os << "error " << err << " " << (op->m == metric::ulp ? "ulp" : "u") << " > budget " << budget;
+                        what = os.str();
+                    }
+                }
+            }
+            if (cr.st == call_result::status::broken && rep.broken++ == 0)
+                rep.first_broken = file + " test " + id + ": " + cr.message;
+            const bool measured =
+                res != result::invalid && cr.st == call_result::status::ok && cr.outputs.size() == op->outputs.size();
+            for (cell* c : targets) {
+                ++c->run;
+                ok ? ++c->passed : ++c->failed;
+                if (measured) record(*c, err, component_count(cr.outputs), rounded_right, id, inputs_text);
+            }
+            if (observe) observe({op, key, id, &inputs, &flags, &cr, measured, err, ok});
+            if (!ok)
+                rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text});
+        }
+    }
+}
+
+}  // namespace
+
 check_report run_check(subject& s, const std::vector<std::filesystem::path>& files, const test_observer& observe) {
     check_report rep;
     rep.subject = s.name();
@@ -237,160 +401,12 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
     rep.convention = s.convention();
     std::map<std::string, std::string> seen_ids;  // id -> its file: ids are unique across the run
     for (const auto& path : files) {
-        const std::string file = path.string();
-        std::ifstream in(path, std::ios::binary);
-        if (!in) bad(file, "", "cannot be read");
-        json doc;
+        // A field of the wrong JSON type anywhere in a file (a number where a
+        // string is due...) is that file's error too, named as such.
         try {
-            doc = json::parse(in);
+            check_file(rep, s, path, seen_ids, observe);
         } catch (const json::exception& e) {
-            bad(file, "", std::string("not valid JSON: ") + e.what());
-        }
-        if (!doc.is_object() || doc.value("format", "") != "quatref-vectors")
-            bad(file, "", "not a quatref vector file (\"format\" must be \"quatref-vectors\")");
-        if (!doc.contains("format_version") || doc["format_version"] != 1)
-            bad(file, "", "unsupported format_version (this checker reads version 1)");
-        const json& groups = field(doc, "groups", file, "");
-        if (!groups.is_array()) bad(file, "", "\"groups\" is not an array");
-        ++rep.files;
-        for (const json& g : groups) {
-            const std::string opname = str_field(g, "operation", file, "");
-            const operation_info* op = nullptr;
-            try {
-                op = &operation(opname);
-            } catch (const std::invalid_argument& e) {
-                bad(file, "", e.what());
-            }
-            const json& cj = field(g, "convention", file, "");
-            convention_spec conv{str_field(cj, "product", file, ""), str_field(cj, "storage", file, ""),
-                                 str_field(cj, "sense", file, "")};
-            if (cj.contains("precision")) {  // optional: binary64 when absent
-                conv.precision = str_field(cj, "precision", file, "");
-                if (conv.precision != "binary64" && conv.precision != "binary32")
-                    bad(file, "", "group " + opname + ": precision must be binary64 or binary32");
-            }
-            if (str_field(g, "metric", file, "") != name_of(op->m))
-                bad(file, "", "group " + opname + ": metric must be " + name_of(op->m));
-            const json& bj = field(g, "budget", file, "");
-            if (!bj.is_number()) bad(file, "", "group " + opname + ": \"budget\" is not a number");
-            const double group_budget = bj.get<double>();
-            const json& tests = field(g, "tests", file, "");
-            if (!tests.is_array()) bad(file, "", "group " + opname + ": \"tests\" is not an array");
-            const std::string key = opname + " [" + conv.str() + "]";
-            const bool run_it = matches(*op, conv, rep.convention);
-            for (const json& t : tests) {
-                ++rep.tests_seen;
-                const std::string id = str_field(t, "id", file, "");
-                if (const auto [it, fresh] = seen_ids.emplace(id, file); !fresh)
-                    bad(file, id, "duplicate test id (also in " + it->second + ")");
-                const json& flags_j = field(t, "flags", file, id);
-                if (!flags_j.is_array()) bad(file, id, "\"flags\" is not an array");
-                std::vector<std::string> flags;
-                for (const auto& f : flags_j) {
-                    if (!f.is_string()) bad(file, id, "a flag is not a string");
-                    flags.push_back(f.get<std::string>());
-                }
-                const json& input_j = field(t, "input", file, id);
-                const values inputs =
-                    parse_values(read_texts(input_j, op->inputs, "input", file, id), op->inputs, conv.storage, file, id);
-                result res;
-                try {
-                    res = result_from(str_field(t, "result", file, id));
-                } catch (const std::invalid_argument& e) {
-                    bad(file, id, e.what());
-                }
-                // The expected answers (parsed even when the subject skips them: a
-                // malformed file is an error whoever reads it).
-                std::vector<std::pair<values, std::vector<std::vector<mp>>>> answers;
-                auto read_answer = [&](const json& a) {
-                    const auto et = read_texts(field(a, "expected", file, id), op->outputs, "expected", file, id);
-                    const auto xt = read_texts(field(a, "exact", file, id), op->outputs, "exact", file, id);
-                    answers.emplace_back(parse_values(et, op->outputs, conv.storage, file, id),
-                                         parse_exact(xt, op->outputs, conv.storage, file, id));
-                };
-                if (res == result::valid) read_answer(t);
-                if (res == result::acceptable) {
-                    const json& alts = field(t, "alternatives", file, id);
-                    if (!alts.is_array() || alts.empty()) bad(file, id, "\"alternatives\" must be a non-empty array");
-                    for (const auto& a : alts) read_answer(a);
-                }
-                double scale = 1;
-                if (op->m == metric::normwise && res != result::invalid) {
-                    try {
-                        scale = parse_hex(str_field(t, "scale", file, id));
-                    } catch (const std::invalid_argument& e) {
-                        bad(file, id, e.what());
-                    }
-                    if (!(scale > 0)) bad(file, id, "\"scale\" must be positive");
-                }
-                double budget = group_budget;
-                if (t.contains("budget")) {
-                    if (!t["budget"].is_number()) bad(file, id, "\"budget\" is not a number");
-                    budget = t["budget"].get<double>();
-                }
-                if (!run_it) {
-                    ++rep.tests_skipped_convention;
-                    continue;
-                }
-
-                const call_result cr = s.call(opname, inputs);
-                const std::string inputs_text = input_j.dump();  // once per test, for witnesses and failures
-                std::vector<cell*> targets = {&rep.cells[key]["*"]};
-                for (const auto& f : flags) targets.push_back(&rep.cells[key][f]);
-                for (cell* c : targets) {
-                    c->budget = std::max(c->budget, group_budget);
-                    c->unit = op->m == metric::ulp ? "ulp" : "u";
-                }
-                if (cr.st == call_result::status::unsupported) {
-                    for (cell* c : targets) ++c->not_available;
-                    continue;
-                }
-                bool ok = false;
-                std::string what;
-                double err = 0;
-                long rounded_right = 0;  // components with zero error
-                if (res == result::invalid) {
-                    ok = cr.st == call_result::status::error;
-                    if (!ok)
-                        what = cr.st == call_result::status::broken ? "subject failed: " + cr.message
-                                                                    : "accepted an input it must refuse";
-                } else if (cr.st == call_result::status::error) {
-                    what = "refused a valid input: " + cr.message;
-                } else if (cr.st == call_result::status::broken) {
-                    what = "subject failed: " + cr.message;
-                } else {
-                    if (cr.outputs.size() != op->outputs.size()) {
-                        what = "answered with the wrong number of outputs";
-                    } else {
-                        err = INFINITY;
-                        bool first = true;
-                        for (const auto& [rounded, exact_value] : answers) {
-                            const double e = measure(op->m, cr.outputs, exact_value, rounded, scale, conv.single());
-                            const long n = correctly_rounded_components(op->m, cr.outputs, rounded);
-                            if (first || e < err || (e == err && n > rounded_right)) err = e, rounded_right = n;
-                            first = false;
-                        }
-                        ok = err <= budget;
-                        if (!ok) {
-                            std::ostringstream os;
-                            os << "error " << err << " " << (op->m == metric::ulp ? "ulp" : "u") << " > budget " << budget;
-                            what = os.str();
-                        }
-                    }
-                }
-                if (cr.st == call_result::status::broken && rep.broken++ == 0)
-                    rep.first_broken = file + " test " + id + ": " + cr.message;
-                const bool measured =
-                    res != result::invalid && cr.st == call_result::status::ok && cr.outputs.size() == op->outputs.size();
-                for (cell* c : targets) {
-                    ++c->run;
-                    ok ? ++c->passed : ++c->failed;
-                    if (measured) record(*c, err, component_count(cr.outputs), rounded_right, id, inputs_text);
-                }
-                if (observe) observe({op, key, id, &inputs, &flags, &cr, measured, err, ok});
-                if (!ok)
-                    rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text});
-            }
+            bad(path.string(), "", std::string("malformed: ") + e.what());
         }
     }
     return rep;
