@@ -20,6 +20,14 @@ install(TARGETS quatref_vectors EXPORT quatrefTargets)
 install(FILES vectors/subject.hpp vectors/catalogue.hpp vectors/check.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quatref/vectors)
 
+if(QUATREF_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+# A subproject (QUATREF_BUILD_TOOLS off) needs the library above and no more.
+if(NOT QUATREF_BUILD_TOOLS)
+  return()
+endif()
+
 add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp
   subjects/fast.cpp subjects/fast_accurate.cpp subjects/fast_batch.cpp)
 add_library(quatref::subjects ALIAS quatref_subjects)
@@ -124,7 +132,3 @@ add_library(quatref_audit_render STATIC
   audit/render_util.cpp audit/render_markdown.cpp audit/render_html.cpp audit/svg_plot.cpp)
 target_include_directories(quatref_audit_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/audit)
 target_link_libraries(quatref_audit_render PUBLIC nlohmann_json::nlohmann_json PRIVATE quatref_warnings)
-
-if(QUATREF_FUZZ)
-  add_subdirectory(fuzz)
-endif()

@@ -37,5 +37,27 @@ ctest --test-dir "$example_build" --output-on-failure --parallel "$jobs"
 # The installed tool finds the installed vectors by itself (no --vectors, no source tree).
 (cd / && "$prefix/bin/quatref" check --impl fast --quiet) ||
   { echo "run-consumer-test: the installed quatref check failed on its installed vectors" >&2; exit 1; }
+packaged=$SECONDS
+
+# The same example with quatref from FetchContent (git, this commit), as a subproject:
+# its libraries, the kit and the conformance function, not its tools or tests.
+fetched=skipped
+if [ -z "${QUATREF_SKIP_FETCHCONTENT:-}" ] && commit="$(git -C "$root" rev-parse HEAD 2>/dev/null)"; then
+  fetch_build="$(mktemp -d "${TMPDIR:-/tmp}/quatref-fetch.XXXXXX")"
+  trap 'rm -rf "$example_build" "$fetch_build"' EXIT
+  cmake -S "$here" -B "$fetch_build" -G Ninja -DQUATREF_CONSUME=fetchcontent -DQUATREF_GIT_REPOSITORY="$root" \
+    -DQUATREF_GIT_TAG="$commit" -DCMAKE_CXX_FLAGS=-Werror "${launcher[@]}" >/dev/null
+  set +e
+  cmake --build "$fetch_build" --parallel "$jobs" | grep -vE '^\[[0-9]+/[0-9]+\] '
+  status=${PIPESTATUS[0]}
+  set -e
+  [ "$status" -eq 0 ] || { echo "run-consumer-test: the example does not build with FetchContent" >&2; exit 1; }
+  ctest --test-dir "$fetch_build" --output-on-failure --parallel "$jobs" >"$fetch_build/ctest.log" ||
+    { cat "$fetch_build/ctest.log"; echo "run-consumer-test: the FetchContent build's tests failed" >&2; exit 1; }
+  [ ! -e "$fetch_build/_deps/quatref-build/tools/quatref" ] ||
+    { echo "run-consumer-test: a subproject quatref built its tools" >&2; exit 1; }
+  fetched="$((SECONDS - packaged)) s (commit ${commit:0:12})"
+fi
 echo "run-consumer-test: passed in $((SECONDS - start)) s: quatref built and installed in $prefix" \
-  "$((installed - start)) s, the example configured and built $((built - installed)) s, tested $((SECONDS - built)) s"
+  "$((installed - start)) s, the example configured and built $((built - installed)) s, tested $((packaged - built)) s;" \
+  "with FetchContent: $fetched"
