@@ -27,6 +27,12 @@ set(QUATREF_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,
 if(QUATREF_SANITIZE)
   add_compile_options(-fsanitize=${QUATREF_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${QUATREF_SANITIZE})
+  # g++ 12 with ASan warns "may be used uninitialized" inside libstdc++'s
+  # <regex> (the instrumentation changes what it inlines); the warning is kept
+  # by every other build, where it is not a false positive.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 add_library(quatref_warnings INTERFACE)
 target_compile_options(quatref_warnings INTERFACE -Wall -Wextra $<$<BOOL:${QUATREF_WERROR}>:-Werror>)
