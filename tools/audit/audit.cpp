@@ -368,8 +368,8 @@ public:
 
     /// The families with an operation the library answers at all (a level-1
     /// look), so that level 2 makes only vectors it can be checked on.
-    std::vector<std::string> answered_families() {
-        const vec::check_report probe_rep = vec::run_check(s_, vec::vector_files(o_.vectors));
+    std::vector<std::string> answered_families(const std::vector<std::filesystem::path>& level1) {
+        const vec::check_report probe_rep = vec::run_check(s_, level1);
         std::vector<std::string> out;
         for (const auto& fam : vec::families()) {
             bool has = false;
@@ -513,6 +513,18 @@ json library_run::finish() {
     return j;
 }
 
+/// f(), with the library's name put before a runtime_error's message (a
+/// vector_file_error names its file already and passes unchanged).
+template <class F>
+auto naming(const library& lib, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const vec::vector_file_error&) {
+        throw;
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(lib.name + ": " + e.what());
+    }
+}
 
 }  // namespace
 
@@ -520,16 +532,12 @@ std::vector<json> audit_libraries(const std::vector<library>& libs, const audit_
     std::vector<std::unique_ptr<library_run>> runs;
     for (const auto& lib : libs) {
         std::fprintf(stderr, "quatref audit: %s ...\n", lib.name.c_str());
-        try {
-            runs.push_back(std::make_unique<library_run>(lib, o));
-        } catch (const vec::vector_file_error&) {
-            throw;
-        } catch (const std::runtime_error& e) {
-            throw std::runtime_error(lib.name + ": " + e.what());
-        }
+        runs.push_back(naming(lib, [&] { return std::make_unique<library_run>(lib, o); }));
     }
+    // The level-1 files, listed (and checked against their manifest) once for all libraries.
+    const std::vector<std::filesystem::path> level1 = vec::vector_files(o.vectors);
     if (o.level2_count <= 0) {
-        for (auto& r : runs) r->check(vec::vector_files(o.vectors));
+        for (auto& r : runs) naming(r->lib(), [&] { r->check(level1); });
     } else {
         // Level 2: the libraries of one probed convention share every shard
         // (made once, checked by each, then deleted: one shard on disk at a
@@ -553,7 +561,7 @@ std::vector<json> audit_libraries(const std::vector<library>& libs, const audit_
             std::map<library_run*, std::set<std::string>> wants;  // each library's families
             std::set<std::string> all;
             for (auto* r : group)
-                for (const auto& f : r->answered_families()) wants[r].insert(f), all.insert(f);
+                for (const auto& f : naming(r->lib(), [&] { return r->answered_families(level1); })) wants[r].insert(f), all.insert(f);
             g.families.assign(all.begin(), all.end());
             std::filesystem::create_directories(g.out_dir);
             std::string names;
@@ -566,13 +574,7 @@ std::vector<json> audit_libraries(const std::vector<library>& libs, const audit_
                     std::vector<std::filesystem::path> files;
                     for (const auto& f : made)
                         if (wants[r].count(f.family)) files.push_back(f.file);
-                    try {
-                        r->check(files);
-                    } catch (const vec::vector_file_error&) {
-                        throw;
-                    } catch (const std::runtime_error& e) {
-                        throw std::runtime_error(r->lib().name + ": " + e.what());
-                    }
+                    naming(r->lib(), [&] { r->check(files); });
                 }
                 for (const auto& f : made) std::filesystem::remove(f.file);
                 std::fprintf(stderr, "quatref audit: level 2 (%s): %s: shard %ld/%ld checked\n", conv.c_str(), names.c_str(),
@@ -581,15 +583,7 @@ std::vector<json> audit_libraries(const std::vector<library>& libs, const audit_
         }
     }
     std::vector<json> out;
-    for (auto& r : runs) {
-        try {
-            out.push_back(r->finish());
-        } catch (const vec::vector_file_error&) {
-            throw;
-        } catch (const std::runtime_error& e) {
-            throw std::runtime_error(r->lib().name + ": " + e.what());
-        }
-    }
+    for (auto& r : runs) out.push_back(naming(r->lib(), [&] { return r->finish(); }));
     return out;
 }
 

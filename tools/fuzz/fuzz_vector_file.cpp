@@ -38,11 +38,9 @@ public:
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const std::string path = [] {
-        std::string p = "/tmp/quatref-fuzz-vector-" + std::to_string(getpid()) + ".json";
-        std::atexit([] { std::remove(("/tmp/quatref-fuzz-vector-" + std::to_string(getpid()) + ".json").c_str()); });
-        return p;
-    }();
+    static const std::string path = "/tmp/quatref-fuzz-vector-" + std::to_string(getpid()) + ".json";
+    static const int removed_at_exit = std::atexit([] { std::remove(path.c_str()); });
+    (void)removed_at_exit;
     {
         std::ofstream f(path, std::ios::binary | std::ios::trunc);
         f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
