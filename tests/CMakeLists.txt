@@ -22,6 +22,10 @@ quatref_add_test(reference_exact_test LABEL unit
   SOURCES reference_exact_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_errors_test LABEL unit
   SOURCES reference_errors_test.cpp LIBS quatref::reference)
+quatref_add_test(reference_euler_test LABEL unit
+  SOURCES reference_euler_test.cpp LIBS quatref::reference)
+quatref_add_test(reference_parameters_test LABEL unit
+  SOURCES reference_parameters_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_errata_test LABEL unit
   SOURCES reference_errata_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_rotation_test LABEL unit

@@ -46,6 +46,7 @@ const char* kind_name(kind k) {
         case kind::reflection: return "reflection";
         case kind::singular_matrix: return "singular_matrix";
         case kind::no_convergence: return "no_convergence";
+        case kind::parameter_singularity: return "parameter_singularity";
     }
     return "?";
 }
@@ -59,6 +60,7 @@ std::vector<std::string> kind_words(kind k) {
         case kind::reflection: return {"reflection", "det < 0"};
         case kind::singular_matrix: return {"singular", "det = 0"};
         case kind::no_convergence: return {"converge"};
+        case kind::parameter_singularity: return {"has no", "turns by pi"};
     }
     return {};
 }
@@ -209,7 +211,26 @@ TEST(ReferenceErrors, ZeroQuaternionIsRejected) {
         expect_invalid([&] { (void)same_rotation(z, kGood); }, kind::zero_quaternion, "same_rotation", s);
         expect_invalid([&] { (void)same_rotation(kGood, z); }, kind::zero_quaternion, "same_rotation", s);
         expect_invalid([&] { (void)error_quaternion(kGood, z); }, kind::zero_quaternion, "error_quaternion", s);
+        for (const euler_sequence& e : all_euler_sequences()) {
+            expect_invalid([&] { (void)to_euler(e, z); }, kind::zero_quaternion, "to_euler", s + " " + name_of(e));
+            expect_invalid([&] { (void)at_gimbal_lock(e, z); }, kind::zero_quaternion, "at_gimbal_lock", s);
+        }
+        expect_invalid([&] { (void)to_rodrigues(z); }, kind::zero_quaternion, "to_rodrigues", s);
+        expect_invalid([&] { (void)to_mrp(z); }, kind::zero_quaternion, "to_mrp", s);
     }
+}
+
+// CONVENTIONS.md §14: the rotations a parameter set cannot represent.
+TEST(ReferenceErrors, ParameterSingularitiesAreRejected) {
+    for (const Q& half_turn : {qi(0, 1, 0, 0), qi(0, 0, -3, 4), Q{-T(0), T(1), T(1), T(0)}})
+        expect_invalid([&] { (void)to_rodrigues(half_turn); }, kind::parameter_singularity, "to_rodrigues",
+                       str(half_turn));
+    for (const V& zero : {vi(0, 0, 0), V{-T(0), T(0), -T(0)}})
+        expect_invalid([&] { (void)mrp_shadow(zero); }, kind::parameter_singularity, "mrp_shadow", str(zero));
+    // g2 . g1 = (1/2, 1, 0) . (1, 1/2, 5) = 1/2 + 1/2 = 1 exactly.
+    const V g2 = {num(1, 2), T(1), T(0)}, g1 = {T(1), num(1, 2), T(5)};
+    expect_invalid([&] { (void)compose_rodrigues(g2, g1); }, kind::parameter_singularity, "compose_rodrigues",
+                   str(g2) + " then " + str(g1));
 }
 
 TEST(ReferenceErrors, ZeroAxisIsRejected) {
@@ -249,6 +270,10 @@ TEST(ReferenceErrors, NonFiniteQuaternionComponentIsRejected) {
         expect_invalid([&] { (void)error_quaternion(q, kGood); }, kind::non_finite, "error_quaternion", s);
         expect_invalid([&] { (void)error_quaternion(kGood, q); }, kind::non_finite, "error_quaternion", s);
         expect_invalid([&] { (void)propagate(q, kGoodV, num(1, 100)); }, kind::non_finite, "propagate", s);
+        for (const euler_sequence& e : all_euler_sequences())
+            expect_invalid([&] { (void)to_euler(e, q); }, kind::non_finite, "to_euler", s + " " + name_of(e));
+        expect_invalid([&] { (void)to_rodrigues(q); }, kind::non_finite, "to_rodrigues", s);
+        expect_invalid([&] { (void)to_mrp(q); }, kind::non_finite, "to_mrp", s);
     }
 }
 
@@ -260,6 +285,19 @@ TEST(ReferenceErrors, NonFiniteVectorOrScalarIsRejected) {
         expect_invalid([&] { (void)from_axis_angle(v, T(1)); }, kind::non_finite, "from_axis_angle", s);
         expect_invalid([&] { (void)transition_matrix(v, num(1, 100)); }, kind::non_finite, "transition_matrix", s);
         expect_invalid([&] { (void)propagate(kGood, v, num(1, 100)); }, kind::non_finite, "propagate", s);
+        for (const euler_sequence& e : all_euler_sequences())
+            expect_invalid([&] { (void)from_euler(e, v); }, kind::non_finite, "from_euler", s + " " + name_of(e));
+        expect_invalid([&] { (void)active_matrix_from_euler(all_euler_sequences()[0], v); }, kind::non_finite,
+                       "active_matrix_from_euler", s);
+        expect_invalid([&] { (void)from_rodrigues(v); }, kind::non_finite, "from_rodrigues", s);
+        expect_invalid([&] { (void)compose_rodrigues(v, kGoodV); }, kind::non_finite, "compose_rodrigues", s);
+        expect_invalid([&] { (void)compose_rodrigues(kGoodV, v); }, kind::non_finite, "compose_rodrigues", s);
+        expect_invalid([&] { (void)rodrigues_rate(v, kGoodV); }, kind::non_finite, "rodrigues_rate", s);
+        expect_invalid([&] { (void)rodrigues_rate(kGoodV, v); }, kind::non_finite, "rodrigues_rate", s);
+        expect_invalid([&] { (void)from_mrp(v); }, kind::non_finite, "from_mrp", s);
+        expect_invalid([&] { (void)mrp_shadow(v); }, kind::non_finite, "mrp_shadow", s);
+        expect_invalid([&] { (void)mrp_rate(v, kGoodV); }, kind::non_finite, "mrp_rate", s);
+        expect_invalid([&] { (void)mrp_rate(kGoodV, v); }, kind::non_finite, "mrp_rate", s);
     }
     // A non-finite axis with all other components zero is non-finite, not zero_axis.
     for (const V& v : bad_vectors(vi(0, 0, 0)))
@@ -290,6 +328,8 @@ TEST(ReferenceErrors, NonFiniteMatrixEntryIsRejected) {
                            "quaternion_from_active_matrix", s);
             expect_invalid([&] { (void)quaternion_from_passive_matrix(a); }, kind::non_finite,
                            "quaternion_from_passive_matrix", s);
+            expect_invalid([&] { (void)euler_from_active_matrix(all_euler_sequences()[5], a); }, kind::non_finite,
+                           "euler_from_active_matrix", s);
         }
 }
 

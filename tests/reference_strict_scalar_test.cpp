@@ -67,6 +67,13 @@ std::vector<T> every_operation(std::uint64_t seed) {
     put(derivative_eq24(a, w)), put(derivative_eq25(a, w)), put(transition_matrix(w, s)), put(propagate(a, w, s));
     put(exp(a)), put(log(a)), put(from_rotation_vector(v)), put(to_rotation_vector(a));
     put(angle_between(a, b)), put(power(q, s)), put(slerp(q, p, s)), put(pi<T>());
+    for (const euler_sequence& e : all_euler_sequences()) {
+        const vec3<T> angles = to_euler(e, a);
+        put(angles), put(from_euler(e, angles)), put(active_matrix_from_euler(e, v)), put(euler_from_active_matrix(e, Mx));
+        put(euler_from_matrix_entries(e, active_matrix(q))), put(T(at_gimbal_lock(e, a) ? 1 : 0));
+    }
+    put(to_rodrigues(a)), put(from_rodrigues(v)), put(compose_rodrigues(v, w)), put(rodrigues_rate(v, w));
+    put(to_mrp(a)), put(from_mrp(v)), put(mrp_shadow(v)), put(mrp_rate(v, w));
     for (const convention c : {hamilton_convention, jpl_convention}) {
         put(product(c.product, a, b)), put(matrix(c.sense, a)), put(rotate(c.sense, a, v));
         put(quaternion_from_matrix(c.sense, Mx)), put(compose(c, q, p));

@@ -92,6 +92,17 @@ outputs<T> compute_case(splitmix64& g) {
     rec("to_rotation_vector", to_rotation_vector(a));
     rec("slerp", slerp(q, p, T(2) * t));
     rec("angle_between", angle_between(a, b));
+    {
+        std::vector<T> from, to;
+        for (const euler_sequence& e : all_euler_sequences()) {
+            put(from, from_euler(e, T(3) * v));
+            put(to, to_euler(e, a));
+        }
+        o.emplace_back("from_euler (24 sequences)", std::move(from));
+        o.emplace_back("to_euler (24 sequences)", std::move(to));
+    }
+    rec("Rodrigues parameters", to_rodrigues(a), from_rodrigues(T(4) * v), compose_rodrigues(v, w), rodrigues_rate(v, w));
+    rec("modified Rodrigues parameters", to_mrp(a), from_mrp(T(2) * v), mrp_shadow(v), mrp_rate(v, w));
     return o;
 }
 

@@ -40,6 +40,21 @@ case_inputs<T> draw(splitmix64& g) {
     return in;
 }
 
+/// Angles in the canonical ranges of s with |cos b| >= 1/4 (Tait-Bryan) or
+/// |sin b| >= 1/4 (proper): away from gimbal lock, where the angles are unique
+/// and their condition number is at most 4.
+template <class T>
+vec3<T> away_from_lock_angles(const euler_sequence& s, splitmix64& g) {
+    using std::cos;
+    using std::sin;
+    const T a = pi<T>() * uniform_signed<T>(g), c = pi<T>() * uniform_signed<T>(g);
+    for (;;) {
+        const T t = uniform_signed<T>(g);
+        const T b = s.proper() ? pi<T>() * (t + T(1)) / T(2) : pi<T>() * t / T(2);
+        if (abs_(s.proper() ? sin(b) : cos(b)) >= T(1) / T(4)) return {a, b, c};
+    }
+}
+
 template <class T>
 std::vector<check> identity_checks(const options& opt, const std::string& be) {
     const T u = std::numeric_limits<T>::epsilon() / T(2);
@@ -76,6 +91,15 @@ std::vector<check> identity_checks(const options& opt, const std::string& be) {
     worst_ratio kin = row("kinematics", "Omega(w) q = Xi(q) [0,w]", "24, 25", "u|q||w|", 8);
     worst_ratio prop = row("kinematics", "Omega-bar q = q.exp([0, w dt/2])", "26, 27", "u|q|", 48);
     worst_ratio propnorm = row("kinematics", "|Omega-bar q| = |q|", "26, 27", "u|q|", 32);
+    worst_ratio euler_q = row("euler", "q -> Euler angles -> +-q (24 sequences)", "sec.5", "u", 64);
+    worst_ratio euler_a = row("euler", "angles -> q -> angles (24 sequences)", "sec.5", "u (rad)", 1024);
+    worst_ratio euler_m = row("euler", "R(from_euler) = R_i R_j R_k (24 sequences)", "sec.5, 20", "u", 256);
+    worst_ratio euler_e = row("euler", "angles of q = angles of R(q)'s entries", "sec.5, 20", "u (rad)", 1024);
+    worst_ratio gibbs = row("parameters", "q -> Rodrigues g -> +-q", "sec.5", "u", 16);
+    worst_ratio gibbs_c = row("parameters", "g(q.p) = compose(g(q), g(p))", "sec.5, 5", "u(1+|g|)", 512);
+    worst_ratio mrp = row("parameters", "q -> MRP p -> +-q", "sec.5", "u", 24);
+    worst_ratio mrp_s = row("parameters", "MRP shadow: q(p_s) = -q(p)", "sec.5", "u", 32);
+    worst_ratio rates = row("parameters", "g', p' = chain rule of q' = q.[0,w]/2", "sec.5, 24", "u(1+|g|)^2|w|", 32);
 
     splitmix64 g(opt.seed);
     for (int k = 0; k < opt.cases; ++k) {
@@ -138,12 +162,41 @@ std::vector<check> identity_checks(const options& opt, const std::string& be) {
         const quat<T> next = propagate(a, in.w, in.dt);
         prop.add(max_diff(next, hamilton(a, from_rotation_vector(in.dt * in.w))), u * na);
         propnorm.add(abs_(norm(next) - na), u * na);
+
+        // CONVENTIONS.md §13, one sequence per case in turn (all 24 every 24 cases).
+        const euler_sequence& es = all_euler_sequences()[static_cast<std::size_t>(k) % 24];
+        euler_q.add(max_diff_up_to_sign(from_euler(es, to_euler(es, q)), q), u);
+        const vec3<T> ang = away_from_lock_angles<T>(es, g);
+        euler_a.add(max_diff(to_euler(es, from_euler(es, ang)), ang), u);
+        euler_m.add(max_diff(active_matrix(from_euler(es, ang)), active_matrix_from_euler(es, ang)), u);
+        euler_e.add(max_diff(euler_from_matrix_entries(es, active_matrix_from_euler(es, ang)),
+                             to_euler(es, from_euler(es, ang))), u);
+        // §14. g = v / q0 needs q0 away from 0: q0 >= 1/4 here (else skipped).
+        if (abs_(q.w) >= T(1) / T(4)) {
+            gibbs.add(max_diff_up_to_sign(from_rodrigues(to_rodrigues(q)), q), u);
+            if (abs_(p.w) >= T(1) / T(4)) {
+                const quat<T> qp = hamilton(q, p);
+                if (abs_(qp.w) >= T(1) / T(4)) {
+                    const vec3<T> gc = compose_rodrigues(to_rodrigues(q), to_rodrigues(p));
+                    gibbs_c.add(max_diff(gc, to_rodrigues(qp)), u * (T(1) + length(gc)));
+                }
+            }
+            const vec3<T> gq = to_rodrigues(q);
+            const quat<T> qd = scale(T(1) / T(2), hamilton(q, quat<T>::pure(in.w)));
+            const vec3<T> gd = (T(1) / q.w) * qd.vec() - (qd.w / (q.w * q.w)) * q.vec();
+            const T gs = T(1) + length(gq);
+            rates.add(max_diff(rodrigues_rate(gq, in.w), gd), u * gs * gs * length(in.w));
+        }
+        const vec3<T> pq = to_mrp(q);
+        mrp.add(max_diff_up_to_sign(from_mrp(pq), q), u);
+        if (dot(pq, pq) > T(0)) mrp_s.add(max_diff(from_mrp(mrp_shadow(pq)), negate(from_mrp(pq))), u);
     }
     std::vector<check> out;
     for (const worst_ratio* w : {&assoc_h, &assoc_s, &dist_h, &dist_s, &swap, &conj, &normmul, &inv, &eq11,
                                  &rot_mat, &compose_mat, &passive_t, &orth, &shuster_comp, &cover, &axis_rt,
                                  &rodrigues, &errq, &errq_angle, &shepperd, &nearest, &rv_rt, &explog, &slerp0,
-                                 &slerp1, &slerph, &angle, &kin, &prop, &propnorm})
+                                 &slerp1, &slerph, &angle, &kin, &prop, &propnorm, &euler_q, &euler_a, &euler_m,
+                                 &euler_e, &gibbs, &gibbs_c, &mrp, &mrp_s, &rates})
         out.push_back(w->done());
     return out;
 }

@@ -47,6 +47,7 @@ public:
         reflection,      ///< matrix with det < 0 (an improper rotation)
         singular_matrix, ///< matrix with det = 0 (no nearest rotation)
         no_convergence,  ///< an iteration did not reach working precision
+        parameter_singularity, ///< a rotation a parameter set cannot represent (Gibbs vector at pi, MRP shadow of the identity)
     };
     invalid_input(kind k, const std::string& what)
         : std::domain_error(what), kind_(k) {}
