@@ -142,6 +142,7 @@ endif()
 # The accurate product against the exact product of the reference (tests may
 # use reference/, impl/ may not).
 quatref_add_test(fast_accurate_test LABEL unit SOURCES fast_accurate_test.cpp LIBS quatref::fast quatref::reference)
+quatref_add_test(fast_parameterizations_test LABEL unit SOURCES fast_parameterizations_test.cpp LIBS quatref::fast)
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 if(Eigen3_FOUND)
   quatref_add_test(fast_eigen_test LABEL unit SOURCES fast_eigen_test.cpp LIBS quatref::fast Eigen3::Eigen)
