@@ -191,45 +191,55 @@ struct worst {
 };
 
 // ---- tolerances: section 13 --------------------------------------------------------
-// from_euler: each of the three factors [cos(x/2), sin(x/2) e] has cos and sin
-// within 1 ulp (2u relative), which turns the factor by at most |cs|(2u + 2u)
-// <= 2u in quaternion angle, 4u in rotation: but the first factor's error and
-// the products' roundings add, so we count with the better half-ulp figure
-// that glibc achieves in practice only where stated. Here, conservatively:
-// three factors at 2u rotation each for a half-ulp libm (6u) plus the two
-// products (each component one or two products and a sum: u normwise of the
-// product per rounding, 2u in rotation per product): 10u, the golden
-// vectors' budget for from_euler. A libm at the full 1 ulp could reach 16u;
-// the test holding 10u therefore also checks that glibc stays near 0.5 ulp.
+// Below, "1-ulp libm" is glibc's documented bound for sin, cos and atan2 (an
+// ulp of x is at most 2u |x|); "half-ulp libm" is what glibc's functions
+// achieve in practice (correctly rounded but for rare cases). Where the
+// half-ulp figure is needed to stay within the golden vectors' budget, the
+// comment says so: the test then also checks that premise.
+//
+// from_euler: each factor [cos h, sin h e] (h = x/2, exact) with cos and sin
+// within (1 + e1), (1 + e2) is turned by |cos h sin h| |e1 - e2| <= |e|max in
+// quaternion angle, twice that in rotation: 4u each with a 1-ulp libm, 2u with
+// a half-ulp one. The first product's components are single products (u
+// each: 2u in rotation), the second's two products and a sum (gamma_2 of
+// |a| + |b|, at most 2 sqrt2 u normwise: 5.7u in rotation). A priori: 12u +
+// 7.7u (1-ulp libm), 6u + 7.7u = 13.7u (half-ulp); these worst cases need all
+// errors aligned, which the rounding of independent operations does not give
+// (measured: under 4u). The test holds the golden vectors' budget, 10u.
 constexpr double kFromEulerU = 10;
+// | |q| - 1 | for from_euler: each factor's norm within max|e| of 1 (u, half-ulp
+// libm), the products' roundings u and 2 sqrt2 u normwise: 3u + u + 2.9u = 7u.
+constexpr double kFromEulerNormU = 7;
 // to_euler, the angles against the exact angles of the (exact) input: sigma =
 // atan2 of two sums with one rounding each (relative u each, which moves the
 // angle by at most |sin cos| 2u <= u) plus atan2's 1 ulp (<= 4u at |sigma| in
-// [2, pi]): 5u; delta the same. a = sigma + delta wrapped with one rounding
-// (detail::wrap_sum: 2u): 12u. b (Tait-Bryan) = 2 atan2(S - C, S + C) with S, C
-// hypot's of sums (u from the sums, 2u from hypot: 3u relative each), the
-// difference and the sum one rounding more (u), atan2 1 ulp of at most pi/4
-// (u): b/2 within 3u + u + u = 5u... counted as sin cos times the relative
-// differences: b/2 <= (1/2)(6u) + (1/2)(2u) + u = 5u, b <= 10u; proper b =
-// 2 atan2(h1, h0): h's 2u relative (hypot of exact components), atan2 2u:
-// b <= 2 (2u + 2u) = 8u. So a, c within 12u and b within 10u — everywhere, the
-// neighbourhood of gimbal lock included (the sums are exact-input sums), but
-// the oracle (matrix route) is accurate only away from lock: its long-double
-// error is about 2^-64 / (distance to lock), below 0.1 u for distance >= 2^-7.
-constexpr double kToEulerAngleU = 12, kToEulerBU = 10;
+// [2, pi]): 5u; delta the same; a = sigma + delta wrapped with one rounding
+// (detail::wrap_sum: half an ulp, <= 2u): 12u, c the same. Tait-Bryan b =
+// 2 atan2(S - C, S + C), S and C square roots of sums of squares of sums (u
+// from the sums, 2u from the root: 3u relative each, which moves beta =
+// atan2(S, C) by |sin cos| 6u <= 3u), the difference and the sum of S and C one
+// rounding each (u more), atan2's 1 ulp of at most pi/4 (2u): b/2 <= 6u, b <= 12u;
+// proper b = 2 atan2(h1, h0), h's 2u relative each (2u on the angle) and atan2's
+// 1 ulp (2u below pi/2): b <= 8u. All of it everywhere, gimbal lock included
+// (the sums are of the exact input), but the oracle (matrix route) is accurate
+// only away from lock: its long-double error is about 2^-64 / (distance to
+// lock), below 0.1 u for distance >= 2^-7.
+constexpr double kToEulerAngleU = 12, kToEulerBU = 12;
 constexpr ld kOracleLockDistance = 0x1p-7L;
 // to_euler, the rotation of the returned angles against the input's: in the
-// orthonormal parameterisation of section 13 (q = [cos beta' cos sigma, ...])
-// the quaternion moves by sqrt(max(d sigma', d delta')^2 + (d b/2)^2), where
-// sigma' = (a + c)/2 carries sigma's 5u plus half of the two wraps' 2u each
-// (7u), b/2 5u: 2 sqrt(7^2 + 5^2) = 17.2u with 1-ulp atan2 and hypot; with the
-// half-ulp glibc achieves (sigma 3u + 2u, b/2 3.5u), 2 sqrt(25 + 12.25) =
-// 12.2u. The golden vectors' budget, 16u, is what this test holds.
+// orthonormal parameterisation of section 13 (for proper sequences q = [cos
+// b/2 cos sigma, cos b/2 sin sigma, sin b/2 cos delta, sin b/2 sin delta] on the
+// sequence's axes; Tait-Bryan alike on the sums and differences) the quaternion
+// moves by sqrt(max(d sigma', d delta')^2 + (d b/2)^2), where sigma' = (a + c)/2
+// carries sigma's error plus half of the two wraps' 2u each: 7u with a 1-ulp
+// libm, 5u with a half-ulp one (sigma 3u); b/2 6u (1-ulp) or 5u (half-ulp).
+// Rotation: 2 sqrt(7^2 + 6^2) = 18.4u (1-ulp), 2 sqrt(5^2 + 5^2) = 14.1u
+// (half-ulp): the golden vectors' budget, 16u, holds with the half-ulp premise.
 constexpr double kToEulerRotationU = 16;
 
 // ---- section 13: names -------------------------------------------------------------
 
-TEST(EulerNames, TwentyFourSequencesInOrderWithTheirNames) {
+TEST(FastEulerNames, TwentyFourSequencesInOrderWithTheirNames) {
     const char* expected[24] = {"intrinsic_xyz", "intrinsic_xzy", "intrinsic_yxz", "intrinsic_yzx", "intrinsic_zxy",
                                 "intrinsic_zyx", "intrinsic_xyx", "intrinsic_xzx", "intrinsic_yxy", "intrinsic_yzy",
                                 "intrinsic_zxz", "intrinsic_zyz", "extrinsic_xyz", "extrinsic_xzy", "extrinsic_yxz",
@@ -256,7 +266,7 @@ TEST(EulerNames, TwentyFourSequencesInOrderWithTheirNames) {
     EXPECT_FALSE(zyx.extrinsic);
 }
 
-TEST(EulerNames, AnythingElseIsRefused) {
+TEST(FastEulerNames, AnythingElseIsRefused) {
     for (const char* bad : {"", "intrinsic_", "intrinsic_zy", "intrinsic_zyxx", "intrinsic_xxy", "intrinsic_xyy",
                             "intrinsic_zzz", "intrinsic_xya", "Intrinsic_zyx", "extrinsic-zyx", "zyx", "intrinsic_ZYX",
                             "extrinsic_wxy", "intrinsic zyx"})
@@ -271,7 +281,7 @@ TEST(EulerNames, AnythingElseIsRefused) {
 
 // ---- section 13: the oracle itself --------------------------------------------------
 
-TEST(EulerOracle, MatrixFormulasInvertTheMatrixProduct) {
+TEST(FastEulerOracle, MatrixFormulasInvertTheMatrixProduct) {
     // The test's own oracle: angles -> R (long double) -> angles, away from lock.
     // Long-double rounding 2^-64 per entry, amplified by at most 1/distance <= 2^7:
     // 2^-57 = u/16 (asserted: 0.1 u).
@@ -290,7 +300,7 @@ TEST(EulerOracle, MatrixFormulasInvertTheMatrixProduct) {
 
 // ---- section 13: from_euler ---------------------------------------------------------
 
-TEST(FromEuler, WithinItsBudgetOfTheMatrixProduct) {
+TEST(FastFromEuler, WithinItsBudgetOfTheMatrixProduct) {
     rng r{quatref::test::test_seed()};
     worst rot{"from_euler rotation error (u)"}, nrm{"from_euler | |q| - 1 | (u)"};
     for (const euler_sequence& s : fq::all_euler_sequences())
@@ -302,16 +312,14 @@ TEST(FromEuler, WithinItsBudgetOfTheMatrixProduct) {
             const double err = static_cast<double>(rotation_angle(euler_matrix(s, e), quat_matrix(q))) / u;
             rot.see(err);
             EXPECT_LE(err, kFromEulerU) << name(s) << " " << str(e);
-            // |q| = 1 to the same rounding: every component within ~5u of the exact unit
-            // quaternion's (the derivation above), so | |q| - 1 | <= 5u.
             const ld n2 = (ld)q.w * q.w + (ld)q.x * q.x + (ld)q.y * q.y + (ld)q.z * q.z;
             const double dn = static_cast<double>(std::fabs(std::sqrt(n2) - 1)) / u;
             nrm.see(dn);
-            EXPECT_LE(dn, 5) << name(s) << " " << str(e);
+            EXPECT_LE(dn, kFromEulerNormU) << name(s) << " " << str(e);
         }
 }
 
-TEST(FromEuler, IntrinsicIsReversedExtrinsicBitForBit) {
+TEST(FastFromEuler, IntrinsicIsReversedExtrinsicBitForBit) {
     // Section 13: extrinsic (i, j, k) with (a, b, c) is intrinsic (k, j, i) with
     // (c, b, a); the implementation evaluates the very same operations, so the
     // equality is exact.
@@ -340,7 +348,7 @@ TEST(FromEuler, IntrinsicIsReversedExtrinsicBitForBit) {
     EXPECT_EQ(a.z, b.z);
 }
 
-TEST(FromEuler, ElementaryRotationsAreTheAxisQuaternions) {
+TEST(FastFromEuler, ElementaryRotationsAreTheAxisQuaternions) {
     // (a, 0, 0) is q_i(a) = [cos(a/2), sin(a/2) e_i] exactly: the other factors are
     // the identity [1, 0] and multiply exactly.
     for (const euler_sequence& s : fq::all_euler_sequences()) {
@@ -354,7 +362,7 @@ TEST(FromEuler, ElementaryRotationsAreTheAxisQuaternions) {
     }
 }
 
-TEST(FromEuler, RefusesNonFiniteAngles) {
+TEST(FastFromEuler, RefusesNonFiniteAngles) {
     const euler_sequence s = fq::euler_sequence_from_name("intrinsic_zyx");
     for (const vec3 e : {vec3{kNaN, 0, 0}, vec3{0, kInf, 0}, vec3{0, 0, -kInf}})
         EXPECT_TRUE(refuses([&] { return fq::from_euler(s, e); }, "from_euler")) << str(e);
@@ -385,7 +393,7 @@ void check_to_euler(const euler_sequence& s, const quat& q, worst* rot = nullptr
     }
 }
 
-TEST(ToEuler, RandomRotationsAgainstTheMatrixRoute) {
+TEST(FastToEuler, RandomRotationsAgainstTheMatrixRoute) {
     rng r{quatref::test::test_seed()};
     worst rot{"to_euler rotation error, random (u)"}, ang{"to_euler angle error away from lock (u)"};
     for (const euler_sequence& s : fq::all_euler_sequences())
@@ -396,7 +404,7 @@ TEST(ToEuler, RandomRotationsAgainstTheMatrixRoute) {
         }
 }
 
-TEST(ToEuler, RoundTripFromCanonicalAngles) {
+TEST(FastToEuler, RoundTripFromCanonicalAngles) {
     // angles -> from_euler -> to_euler: the quaternion is within kFromEulerU of the
     // angles' rotation, the returned angles' rotation within kToEulerRotationU of
     // the quaternion's, so the two angle triples' rotations are within 26u; a
@@ -429,7 +437,7 @@ std::vector<double> lock_angles(const euler_sequence& s) {
     return s.i == s.k ? std::vector<double>{0, M_PI} : std::vector<double>{M_PI / 2, -M_PI / 2};
 }
 
-TEST(ToEuler, NearGimbalLockTheRotationIsRight) {
+TEST(FastToEuler, NearGimbalLockTheRotationIsRight) {
     // b = lock -+ 10^-k (k = 3 ... 15) and exactly M_PI/2 (a double 6e-17 off the
     // exact lock): a and c are ill-conditioned there, the rotation is not.
     rng r{quatref::test::test_seed()};
@@ -445,7 +453,7 @@ TEST(ToEuler, NearGimbalLockTheRotationIsRight) {
                 }
 }
 
-TEST(ToEuler, ExactGimbalLockSetsTheThirdAngleToZero) {
+TEST(FastToEuler, ExactGimbalLockSetsTheThirdAngleToZero) {
     // Exactly locked quaternions, built on the axes of the sequence (for extrinsic
     // (i, j, k), those of intrinsic (k, j, i)): with ql' = s ql, Tait-Bryan b = pi/2
     // is q0 = qj, qi = ql'; b = -pi/2 is q0 = -qj, qi = -ql'; proper b = 0 is
@@ -516,7 +524,7 @@ std::vector<quat> cube_group() {
     return g;
 }
 
-TEST(ToEuler, CubeGroupGivesExactMultiplesOfHalfPi) {
+TEST(FastToEuler, CubeGroupGivesExactMultiplesOfHalfPi) {
     // Every angle is a multiple of pi/2, returned as the double nearest to it
     // (0, +-M_PI/2, M_PI), and the angles' rotation is the input's exactly (the
     // elementary matrices of multiples of pi/2 have entries 0, +-1; compared after
@@ -542,7 +550,7 @@ TEST(ToEuler, CubeGroupGivesExactMultiplesOfHalfPi) {
                 }
 }
 
-TEST(ToEuler, HalfTurnsComeBackAsPlusPi) {
+TEST(FastToEuler, HalfTurnsComeBackAsPlusPi) {
     // A half turn about the first axis: a = pi, whether read from q or -q (where
     // sigma and delta come out as -pi/2 and the sum -pi, which the range clamps).
     for (const euler_sequence& s : fq::all_euler_sequences()) {
@@ -558,7 +566,7 @@ TEST(ToEuler, HalfTurnsComeBackAsPlusPi) {
     }
 }
 
-TEST(ToEuler, ExtremeMagnitudesAreScaledAway) {
+TEST(FastToEuler, ExtremeMagnitudesAreScaledAway) {
     // q 2^k for k up to +-1070 (subnormal components included) gives the angles of
     // q (the scaling is by a power of two, exact): the same angles as the unit q,
     // to each one's error (2 x kToEulerAngleU apart at most; a, c compared away
@@ -591,7 +599,7 @@ TEST(ToEuler, ExtremeMagnitudesAreScaledAway) {
         }
 }
 
-TEST(ToEuler, RefusesNonFiniteAndZeroQuaternions) {
+TEST(FastToEuler, RefusesNonFiniteAndZeroQuaternions) {
     for (const euler_sequence& s : fq::all_euler_sequences())
         for (const quat q : {quat{0, 0, 0, 0}, quat{-0.0, 0, -0.0, 0}, quat{kNaN, 0, 0, 0}, quat{1, kInf, 0, 0},
                              quat{1, 0, 0, -kInf}, quat{1e300, 1e300, 1e300, kNaN}})
@@ -622,7 +630,7 @@ lv rel_tol(const lv& want, ld r) {
     return {r * std::fabs(want.x) + floor, r * std::fabs(want.y) + floor, r * std::fabs(want.z) + floor};
 }
 
-TEST(Rodrigues, ToRodriguesIsTheCorrectlyRoundedQuotient) {
+TEST(FastRodrigues, ToRodriguesIsTheCorrectlyRoundedQuotient) {
     // g_i = q_i / q0: one division, correctly rounded: within u |g_i| (half an ulp).
     rng r{quatref::test::test_seed()};
     for (int n = 0; n < 5000; ++n) {
@@ -641,7 +649,7 @@ TEST(Rodrigues, ToRodriguesIsTheCorrectlyRoundedQuotient) {
     EXPECT_EQ(g.z, -2);
 }
 
-TEST(Rodrigues, FromRodriguesAgainstTheFormula) {
+TEST(FastRodrigues, FromRodriguesAgainstTheFormula) {
     // [1, g] / sqrt(1 + |g|^2): |g|^2 left to right gamma_3 (3u), 1 + |g|^2 one
     // rounding (u, and the 3u scaled by |g|^2/(1 + |g|^2) <= 1: 4u), sqrt halves
     // the relative error and adds u (3u), the division u: 4u relative per
@@ -672,7 +680,7 @@ TEST(Rodrigues, FromRodriguesAgainstTheFormula) {
     EXPECT_TRUE(refuses([] { return fq::from_rodrigues({0, kInf, 0}); }, "from_rodrigues"));
 }
 
-TEST(Rodrigues, ToRodriguesRefusesHalfTurnsAndBadInput) {
+TEST(FastRodrigues, ToRodriguesRefusesHalfTurnsAndBadInput) {
     for (const quat q : {quat{0, 1, 0, 0}, quat{-0.0, 0.5, 0.5, 0}, quat{0, 0, 0, 0}, quat{kNaN, 1, 0, 0},
                          quat{1, 0, kInf, 0}})
         EXPECT_TRUE(refuses([&] { return fq::to_rodrigues(q); }, "to_rodrigues")) << str(q);
@@ -702,7 +710,7 @@ void compose_oracle(const vec3& g2, const vec3& g1, lv& want, lv& tol) {
     tol = {t(want.x, N.x), t(want.y, N.y), t(want.z, N.z)};
 }
 
-TEST(Rodrigues, ComposeAgainstTheFormulaEvenNearItsSingularity) {
+TEST(FastRodrigues, ComposeAgainstTheFormulaEvenNearItsSingularity) {
     rng r{quatref::test::test_seed()};
     worst w{"compose_rodrigues, in units of its derived tolerance"};
     for (int n = 0; n < 5000; ++n) {
@@ -735,7 +743,7 @@ TEST(Rodrigues, ComposeAgainstTheFormulaEvenNearItsSingularity) {
     }
 }
 
-TEST(Rodrigues, ComposeExtremeOperandsAndRefusals) {
+TEST(FastRodrigues, ComposeExtremeOperandsAndRefusals) {
     // Operands beyond 2^300 take the wide path; each check against the formula in
     // long double (exponent range 2^+-16382) with the plain-rounding tolerance of
     // that path: numerator and denominator sums of up to four terms (gamma_3 of
@@ -774,7 +782,7 @@ TEST(Rodrigues, ComposeExtremeOperandsAndRefusals) {
 
 // ---- section 14: modified Rodrigues parameters -----------------------------------------
 
-TEST(Mrp, ToMrpAgainstTheFormula) {
+TEST(FastMrp, ToMrpAgainstTheFormula) {
     // p = v_c / (|q| + q0_c) (canonical sign): |q| from the pairwise sum of squares
     // (gamma_3: 1.5u after the square root, + u), + q0 (no cancellation: u, and
     // the 2.5u scaled by |q|/(|q| + q0) <= 1), the division u: 4.5u relative per
@@ -838,7 +846,7 @@ void from_mrp_oracle(const vec3& p, ld& ww, lv& want, ld& tolw, lv& tol) {
     tol = rel_tol(want, rd + u);
 }
 
-TEST(Mrp, FromMrpAgainstTheFormulaNearTheUnitSphereAndAtExtremes) {
+TEST(FastMrp, FromMrpAgainstTheFormulaNearTheUnitSphereAndAtExtremes) {
     rng r{quatref::test::test_seed()};
     worst w{"from_mrp, in units of its derived tolerance"};
     for (int n = 0; n < 6000; ++n) {
@@ -871,7 +879,7 @@ TEST(Mrp, FromMrpAgainstTheFormulaNearTheUnitSphereAndAtExtremes) {
     EXPECT_TRUE(refuses([] { return fq::from_mrp({0, 0, -kInf}); }, "from_mrp"));
 }
 
-TEST(Mrp, ShadowSetIsTheSameRotation) {
+TEST(FastMrp, ShadowSetIsTheSameRotation) {
     // mrp_shadow(p) = -p / |p|^2 within 4u relative per component (|p|^2 gamma_3,
     // the division u; the scaled path the same plus an exact power of two); and from_mrp(p) = -from_mrp(p_s) as quaternions,
     // both within their own tolerances of the exact from_mrp(p) (whose negation
@@ -922,7 +930,7 @@ TEST(Mrp, ShadowSetIsTheSameRotation) {
     EXPECT_TRUE(refuses([] { return fq::mrp_shadow({kNaN, 1, 0}); }, "mrp_shadow"));
 }
 
-TEST(Mrp, RoundTripKeepsTheShadowConvention) {
+TEST(FastMrp, RoundTripKeepsTheShadowConvention) {
     // to_mrp(from_mrp(p)) = p for |p| < 1 and the shadow for |p| > 1 (to_mrp
     // returns |p| <= 1): within 8u relative per component (from_mrp's ~4u, to_mrp's
     // 3u, of a well-conditioned map away from |p| = 1: only |p| <= 0.9 or >= 1.1
@@ -988,7 +996,7 @@ lv rate_tol(const vec3& x, const vec3& w, ld m, ld factor) {
     return {t(b.x, a.y * b.z, a.z * b.y, a.x), t(b.y, a.z * b.x, a.x * b.z, a.y), t(b.z, a.x * b.y, a.y * b.x, a.z)};
 }
 
-TEST(Kinematics, RatesAgainstTheQuaternionKinematics) {
+TEST(FastRates, RatesAgainstTheQuaternionKinematics) {
     rng r{quatref::test::test_seed()};
     worst wg{"rodrigues_rate, in units of its derived tolerance"}, wp{"mrp_rate, in units of its derived tolerance"};
     for (int n = 0; n < 5000; ++n) {
@@ -1016,7 +1024,7 @@ TEST(Kinematics, RatesAgainstTheQuaternionKinematics) {
     }
 }
 
-TEST(Kinematics, RatesAgainstACentralFiniteDifference) {
+TEST(FastRates, RatesAgainstACentralFiniteDifference) {
     // The parameters of q(t) = q0 (.) exp([0, w t / 2]) (section 9's closed form),
     // in long double, differentiated at t = 0 by the sixth-order central difference
     // D(h) = (45 (f1 - f-1) - 9 (f2 - f-2) + (f3 - f-3)) / (60 h), h = 2^-12.
@@ -1069,7 +1077,7 @@ TEST(Kinematics, RatesAgainstACentralFiniteDifference) {
     }
 }
 
-TEST(Kinematics, ExtremeOperandsNoSpuriousOverflowOrUnderflow) {
+TEST(FastRates, ExtremeOperandsNoSpuriousOverflowOrUnderflow) {
     // g huge, w of order 1: the g (g.w) term is zero here, and the w term (1/2)
     // must survive next to the g x w term of 1e300.
     const vec3 a = fq::rodrigues_rate({1e300, 0, 0}, {0, 0, 1});

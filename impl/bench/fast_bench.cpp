@@ -8,6 +8,7 @@
 // rows of one run (the ratios are what the README reports).
 #include <quatref/fast/eigen.hpp>
 #include <quatref/fast/operations.hpp>
+#include <quatref/fast/parameterizations.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -28,9 +29,11 @@ struct inputs {
     std::vector<f::quat> q, p;
     std::vector<f::vec3> v;
     std::vector<f::mat3> m;
+    std::vector<f::vec3> e;  // Euler angles (a, b, c) in the canonical ranges of intrinsic zyx
     std::vector<Eigen::Quaterniond> eq, ep;
     std::vector<Eigen::Vector3d> ev;
     std::vector<Eigen::Matrix3d> em;
+    std::vector<Eigen::Vector3d> ee;
     std::vector<glm::dquat> gq, gp;
     std::vector<glm::dvec3> gv;
     std::vector<glm::dmat3> gm;
@@ -51,6 +54,8 @@ struct inputs {
             em.push_back(f::as_eigen(m.back()));
             gq.emplace_back(a.w, a.x, a.y, a.z), gp.emplace_back(b.w, b.x, b.y, b.z), gv.emplace_back(w.x, w.y, w.z);
             gm.push_back(glm::mat3_cast(gq.back()));
+            const f::vec3 ang{M_PI * next(), M_PI / 2 * next(), M_PI * next()};
+            e.push_back(ang), ee.emplace_back(ang.x, ang.y, ang.z);
         }
     }
 };
@@ -267,6 +272,61 @@ void BM_propagate_throughput_glm(benchmark::State& st) {
     throughput(st, [gq = in().gq.data(), gv = in().gv.data()](int i) { benchmark::DoNotOptimize(glm_propagate(gq[i], gv[i])); });
 }
 
+// ---- Euler angles, intrinsic zyx (yaw, pitch, roll) --------------------------------
+// fast: quaternion-direct (parameterizations.hpp); Eigen: its documented route,
+// the rotation matrix's eulerAngles(2, 1, 0) (R = R_z(a) R_y(b) R_x(c)), and
+// for from_euler the product of three AngleAxisd. The latency chains feed back
+// the last angle (Eigen computes it last, from the other two; fast from sigma
+// and delta) and the quaternion's w.
+const f::euler_sequence kZyx = f::euler_sequence_from_name("intrinsic_zyx");
+Eigen::Quaterniond eigen_from_euler(const Eigen::Vector3d& e) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(e.x(), Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(e.y(), Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(e.z(), Eigen::Vector3d::UnitX()));
+}
+void BM_to_euler_latency_fast(benchmark::State& st) {
+    latency(st, in().q[0], [](f::quat q) {
+        const f::vec3 e = f::to_euler(kZyx, q);
+        q.w = feed(q.w, e.z);
+        return q;
+    });
+}
+void BM_to_euler_latency_eigen(benchmark::State& st) {
+    latency(st, in().eq[0], [](Eigen::Quaterniond q) {
+        const Eigen::Vector3d e = q.toRotationMatrix().eulerAngles(2, 1, 0);
+        q.w() = feed(q.w(), e.z());
+        return q;
+    });
+}
+void BM_to_euler_throughput_fast(benchmark::State& st) {
+    throughput(st, [q = in().q.data()](int i) { benchmark::DoNotOptimize(f::to_euler(kZyx, q[i])); });
+}
+void BM_to_euler_throughput_eigen(benchmark::State& st) {
+    throughput(st, [eq = in().eq.data()](int i) {
+        benchmark::DoNotOptimize(Eigen::Vector3d(eq[i].toRotationMatrix().eulerAngles(2, 1, 0)));
+    });
+}
+void BM_from_euler_latency_fast(benchmark::State& st) {
+    latency(st, in().e[0], [](f::vec3 e) {
+        const f::quat q = f::from_euler(kZyx, e);
+        e.x = feed(e.x, q.w);
+        return e;
+    });
+}
+void BM_from_euler_latency_eigen(benchmark::State& st) {
+    latency(st, in().ee[0], [](Eigen::Vector3d e) {
+        const Eigen::Quaterniond q = eigen_from_euler(e);
+        e.x() = feed(e.x(), q.w());
+        return e;
+    });
+}
+void BM_from_euler_throughput_fast(benchmark::State& st) {
+    throughput(st, [e = in().e.data()](int i) { benchmark::DoNotOptimize(f::from_euler(kZyx, e[i])); });
+}
+void BM_from_euler_throughput_eigen(benchmark::State& st) {
+    throughput(st, [ee = in().ee.data()](int i) { benchmark::DoNotOptimize(eigen_from_euler(ee[i]).coeffs()); });
+}
+
 }  // namespace
 
 BENCHMARK(BM_product_latency_fast);
@@ -311,4 +371,12 @@ BENCHMARK(BM_propagate_latency_glm);
 BENCHMARK(BM_propagate_throughput_fast);
 BENCHMARK(BM_propagate_throughput_eigen);
 BENCHMARK(BM_propagate_throughput_glm);
+BENCHMARK(BM_to_euler_latency_fast);
+BENCHMARK(BM_to_euler_latency_eigen);
+BENCHMARK(BM_to_euler_throughput_fast);
+BENCHMARK(BM_to_euler_throughput_eigen);
+BENCHMARK(BM_from_euler_latency_fast);
+BENCHMARK(BM_from_euler_latency_eigen);
+BENCHMARK(BM_from_euler_throughput_fast);
+BENCHMARK(BM_from_euler_throughput_eigen);
 BENCHMARK_MAIN();

@@ -9,8 +9,9 @@
 // How it stays accurate (the same devices as operations.hpp):
 // - to_euler is the quaternion-direct method of section 13: every angle is an
 //   atan2 of exact-up-to-one-rounding sums of the (power-of-two scaled)
-//   components, so gimbal lock is detected exactly (a zero hypot) and the
-//   angles are as well conditioned as the problem; no acos/asin, no matrix.
+//   components, so gimbal lock is detected exactly (a pair of sums that are
+//   both zero: section 13's zero hypot) and the angles are as accurate as
+//   the input allows, at gimbal lock too; no acos/asin, no matrix.
 // - Norms and dot products whose squares could overflow or underflow are
 //   taken on operands scaled by powers of two (exact).
 // - 1 - |p|^2 (MRP, near |p| = 1) and 1 - g2.g1 (Rodrigues composition) are
@@ -117,11 +118,16 @@ inline vec3 intrinsic_angles(int i, int j, int k, const quat& q, bool third_zero
     if (k == i) {
         // Proper Euler (i, j, i): q0 = cos(b/2) cos(sigma), qi = cos(b/2) sin(sigma),
         // qj = sin(b/2) cos(delta), ql' = sin(b/2) sin(delta).
-        const double h1 = std::hypot(qj, ql), h0 = std::hypot(q0, qi);
+        // h1 = sqrt(qj^2 + ql'^2), h0 = sqrt(q0^2 + qi^2): 2u relative each (the
+        // squares and their sum u each, halved by the root, and the root's u), as
+        // hypot's 1 ulp, and cheaper; no square overflows in the safe
+        // range, and one that underflows is below 2^-1022 against |q|^2 >= 2^-900.
+        const double h1 = std::sqrt(qj * qj + ql * ql), h0 = std::sqrt(q0 * q0 + qi * qi);
         b = 2 * std::atan2(h1, h0);
-        b = std::fmin(std::fmax(b, 0.0), kPi);  // [0, pi] after rounding
-        sigma_only = h1 == 0;                   // b = 0
-        delta_only = h0 == 0;                   // b = pi
+        b = b < 0 ? 0 : b > kPi ? kPi : b;  // [0, pi] after rounding
+        // Gimbal lock exactly (not through the roots, whose squares may underflow).
+        sigma_only = qj == 0 && ql == 0;  // b = 0
+        delta_only = q0 == 0 && qi == 0;  // b = pi
         sigma = std::atan2(qi, q0);
         delta = std::atan2(ql, qj);
         sign_c = 1;
@@ -131,14 +137,16 @@ inline vec3 intrinsic_angles(int i, int j, int k, const quat& q, bool third_zero
         // q0 - qj = sqrt2 cos(beta) cos(delta), qi - ql' = sqrt2 cos(beta) sin(delta).
         // Each sum is one rounding (relative error u, exact when it cancels).
         const double p0 = q0 + qj, pi_ = qi + ql, m0 = q0 - qj, mi = qi - ql;
-        const double S = std::hypot(p0, pi_), C = std::hypot(m0, mi);  // sqrt2 |q| sin(beta), cos(beta)
+        // S = sqrt2 |q| sin(beta), C = sqrt2 |q| cos(beta), 2u relative each (as h0, h1 above).
+        const double S = std::sqrt(p0 * p0 + pi_ * pi_), C = std::sqrt(m0 * m0 + mi * mi);
         // b/2 = beta - pi/4 = atan2(S - C, S + C) (tan(beta - pi/4) = (tan beta - 1)/(tan beta + 1)):
         // no subtraction of a rounded pi/4, b = 0 exactly when S = C, and +-M_PI/2
         // exactly at gimbal lock (atan2(S, S) = M_PI/4).
         b = 2 * std::atan2(S - C, S + C);
-        b = std::fmin(std::fmax(b, -kHalfPi), kHalfPi);
-        sigma_only = C == 0;  // b = +pi/2
-        delta_only = S == 0;  // b = -pi/2
+        b = b < -kHalfPi ? -kHalfPi : b > kHalfPi ? kHalfPi : b;
+        // Gimbal lock exactly: a sum is 0 only when its operands cancel exactly.
+        sigma_only = m0 == 0 && mi == 0;  // C = 0, b = +pi/2
+        delta_only = p0 == 0 && pi_ == 0; // S = 0, b = -pi/2
         sigma = std::atan2(pi_, p0);
         delta = std::atan2(mi, m0);
         sign_c = s;
@@ -203,7 +211,12 @@ inline double one_minus_squared_norm(const vec3& p) {
     return acc.value();
 }
 
-inline double max_abs(const vec3& v) { return std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z)); }
+/// max |v_i| for a finite v (plain comparisons: std::fmax is a library call on baseline x86-64).
+inline double max_abs(const vec3& v) {
+    const double x = std::fabs(v.x), y = std::fabs(v.y), z = std::fabs(v.z);
+    const double m = x > y ? x : y;
+    return m > z ? m : z;
+}
 inline vec3 ldexp(const vec3& v, int k) { return {std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k)}; }
 inline vec3 cross(const vec3& a, const vec3& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -315,9 +328,11 @@ inline const std::array<euler_sequence, 24>& all_euler_sequences() {
 /// The unit quaternion of the angles (a, b, c) (section 13): intrinsic
 /// q_i(a) (.) q_j(b) (.) q_k(c); extrinsic q_k(c) (.) q_j(b) (.) q_i(a), i.e.
 /// intrinsic (k, j, i) with (c, b, a). Half angles are exact; each factor's
-/// cos and sin are libm's (< 1 ulp), and each product component is a sum of
-/// two products (detail::times_axis): about 4 u normwise, within 10 u in the
-/// rotation angle.
+/// cos and sin are libm's (glibc: within 1 ulp, about half an ulp in
+/// practice), and each product component is one product or a sum of two
+/// (detail::times_axis). A priori 13.7u in rotation angle for half-ulp sin and
+/// cos (tests/fast_parameterizations_test.cpp derives it); measured under 4u,
+/// against the vectors' 10u.
 inline quat from_euler(const euler_sequence& seq, const vec3& angles) {
     detail::require_sequence(seq, "from_euler");
     detail::require_finite(angles, "from_euler");
@@ -367,7 +382,8 @@ inline vec3 to_rodrigues(const quat& q) {
 /// q = [1, g] / sqrt(1 + |g|^2) (section 14): unit, scalar part > 0. For
 /// |g|^2 beyond 2^900, [t, g'] / sqrt(t^2 + |g'|^2) with g' = g 2^-k, t = 2^-k
 /// (the same quaternion, nothing overflows; t^2 may underflow only where it
-/// is below the rounding of |g'|^2). About 3.5 u per component.
+/// is below the rounding of |g'|^2). Within 4u per component (|g|^2 3u, the
+/// sum, the root and the division u each).
 inline quat from_rodrigues(const vec3& g) {
     detail::require_finite(g, "from_rodrigues");
     const double g2 = detail::sum_sq(g);
@@ -445,8 +461,8 @@ inline vec3 rodrigues_rate(const vec3& g, const vec3& w) {
 
 /// p = v / (|q| + |q0|) with v of the canonical sign of q (section 7), so
 /// |p| <= 1; at q0 = 0 (|p| = 1) the first non-zero component of v is
-/// positive. No cancellation (|q| + |q0| adds two non-negative numbers);
-/// about 3 u per component. q is scaled by a power of two when its squares
+/// positive. No cancellation (|q| + |q0| adds two non-negative numbers):
+/// within 4.5u per component. q is scaled by a power of two when its squares
 /// leave the safe range. Refuses NaN, infinity and the zero quaternion.
 inline vec3 to_mrp(const quat& q) {
     const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
