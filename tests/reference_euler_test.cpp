@@ -162,6 +162,11 @@ TEST(Euler, DerivationHoldsExactlyWithRationalAngles) {
                 ASSERT_EQ(qi + ql, (cb + sb) * ss) << name_of(s);
                 ASSERT_EQ(q0 - qj, (cb - sb) * cd) << name_of(s);
                 ASSERT_EQ(qi - ql, (cb - sb) * sd) << name_of(s);
+                // b's own formula: sin b = 2 (q0 qj + qi ql'), cos b = sig_r del_r
+                // (squared, as the radii are not rational: |sig|^2 |del|^2 = cos^2 b).
+                ASSERT_EQ(Q(2) * (q0 * qj + qi * ql), Q(2) * cb * sb) << name_of(s);
+                const Q sig2 = (q0 + qj) * (q0 + qj) + (qi + ql) * (qi + ql), del2 = (q0 - qj) * (q0 - qj) + (qi - ql) * (qi - ql);
+                ASSERT_EQ(sig2 * del2, (cb * cb - sb * sb) * (cb * cb - sb * sb)) << name_of(s);
             }
             // The matrix entries of §13 ("Angles from a matrix"), with
             // cos x = c^2 - s^2 and sin x = 2 c s of the half-angle pairs.

@@ -119,11 +119,14 @@ vec3<T> intrinsic_angles(const euler_sequence& s, const quat<T>& q, bool zero_fi
     if (s.proper()) sig_c = q0, sig_s = qi, del_c = qj, del_s = ql;
     else sig_c = q0 + qj, sig_s = qi + ql, del_c = q0 - qj, del_s = qi - ql;
     const T sig_r = hypot_of(sig_c, sig_s), del_r = hypot_of(del_c, del_s);
-    // half = b/2 (proper) or beta (Tait-Bryan), in [0, pi/2].
-    const T half = atan2(s.proper() ? del_r : sig_r, s.proper() ? sig_r : del_r);
     const bool sigma_lost = sig_r == T(0);
     const bool delta_lost = del_r == T(0);
-    const T b = s.proper() ? T(2) * half : T(2) * half - pi<T>() / T(2);
+    // Proper: b = 2 atan2(sin(b/2), cos(b/2)). Tait-Bryan: b = 2 beta - pi/2
+    // would cancel near b = 0 (and give 1e-60 instead of an exact 0); instead
+    // with |q| = 1, sin b = -cos(2 beta) = (sig_r^2 - del_r^2)/2 = 2 (q0 qj + qi ql')
+    // and cos b = sin(2 beta) = sig_r del_r (both scale as |q|^2, which atan2
+    // ignores), so b = atan2(2 (q0 qj + qi ql'), sig_r del_r).
+    const T b = s.proper() ? T(2) * atan2(del_r, sig_r) : atan2(T(2) * (q0 * qj + qi * ql), sig_r * del_r);
     const T sigma = sigma_lost ? T(0) : atan2(sig_s, sig_c);
     const T delta = delta_lost ? T(0) : atan2(del_s, del_c);
     // a = sigma + delta, c' = sigma - delta (c = s c' for Tait-Bryan, c = c' proper).
