@@ -92,13 +92,23 @@ inline double wrap_sum(double x, double xl, double y, double yl) {
 /// and e_n x e_k = e_m, so every component is a sum of two products (two
 /// roundings and one: the same as eq. 5 with its zero terms left out, which
 /// would add exact zeros).
-inline void times_axis(double p[4], int k, double c, double s) {
+inline void times_axis(double p[4], int k, double c, double s) {  // inlined with a constant k
     const int m = (k + 1) % 3, n = (k + 2) % 3;
     const double p0 = p[0], pk = p[1 + k], pm = p[1 + m], pn = p[1 + n];
     p[0] = p0 * c - pk * s;
     p[1 + k] = pk * c + p0 * s;
     p[1 + m] = pm * c + pn * s;
     p[1 + n] = pn * c - pm * s;
+}
+
+/// q_i(a) (.) q_j(b) (.) q_k(c) (section 13, intrinsic), axes known at compile time.
+template <int I, int J, int K>
+quat from_euler_axes(double a, double b, double c) {
+    double p[4] = {std::cos(a / 2), 0, 0, 0};
+    p[1 + I] = std::sin(a / 2);
+    times_axis(p, J, std::cos(b / 2), std::sin(b / 2));
+    times_axis(p, K, std::cos(c / 2), std::sin(c / 2));
+    return {p[0], p[1], p[2], p[3]};
 }
 
 /// The angles (first, b, third) of intrinsic (i, j, k) for a finite q whose
@@ -339,11 +349,22 @@ inline quat from_euler(const euler_sequence& seq, const vec3& angles) {
     int i = seq.i, j = seq.j, k = seq.k;
     double a = angles.x, b = angles.y, c = angles.z;
     if (seq.extrinsic) std::swap(i, k), std::swap(a, c);
-    double p[4] = {std::cos(a / 2), 0, 0, 0};
-    p[1 + i] = std::sin(a / 2);
-    detail::times_axis(p, j, std::cos(b / 2), std::sin(b / 2));
-    detail::times_axis(p, k, std::cos(c / 2), std::sin(c / 2));
-    return {p[0], p[1], p[2], p[3]};
+    // The axes as template arguments (one of 12 instantiations): the component
+    // indices are then constants and the quaternion stays in registers.
+    switch (9 * i + 3 * j + k) {
+        case 5: return detail::from_euler_axes<0, 1, 2>(a, b, c);
+        case 7: return detail::from_euler_axes<0, 2, 1>(a, b, c);
+        case 11: return detail::from_euler_axes<1, 0, 2>(a, b, c);
+        case 15: return detail::from_euler_axes<1, 2, 0>(a, b, c);
+        case 19: return detail::from_euler_axes<2, 0, 1>(a, b, c);
+        case 21: return detail::from_euler_axes<2, 1, 0>(a, b, c);
+        case 3: return detail::from_euler_axes<0, 1, 0>(a, b, c);
+        case 6: return detail::from_euler_axes<0, 2, 0>(a, b, c);
+        case 10: return detail::from_euler_axes<1, 0, 1>(a, b, c);
+        case 16: return detail::from_euler_axes<1, 2, 1>(a, b, c);
+        case 20: return detail::from_euler_axes<2, 0, 2>(a, b, c);
+        default: return detail::from_euler_axes<2, 1, 2>(a, b, c);  // 23
+    }
 }
 
 /// The angles (a, b, c) of the rotation of q/|q| for any finite non-zero q,
