@@ -1109,3 +1109,16 @@ TEST(FastRates, ExtremeOperandsNoSpuriousOverflowOrUnderflow) {
 }
 
 }  // namespace
+
+// Regression, found by the golden vectors (rodrigues.json test 2f15c9e16509be52):
+// a q0 of 2^-551 beside a vector part of 2^994 flushed to 0 when to_mrp scaled
+// q by a power of two before choosing the canonical sign, so the sign came
+// from the vector part and p came back as -p (|p| = 1 - 2^-1545: p and -p are
+// not the same parameters; only p has the canonical quaternion's sign).
+TEST(FastMrp, RegressionTinyScalarPartKeepsTheCanonicalSign) {
+    const quatref::fast::quat q{0x1.50c884cc36079p-551, 0x1.aa59343a78da6p-703, -0x1.3ea398e9c1545p-407,
+                                -0x1.42bce6230225bp+994};
+    const quatref::fast::vec3 p = quatref::fast::to_mrp(q);
+    EXPECT_EQ(p.z, -1.0);  // v/(|q| + q0) with q0 > 0: -1 to within 2^-1545, i.e. exactly -1 in double
+    EXPECT_EQ(p.x, 0.0);   // 2^-703 / 2^994 underflows to 0 (below 2^-1074)
+}

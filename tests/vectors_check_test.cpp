@@ -73,6 +73,10 @@ TEST(CheckBuiltinSubjects, NaiveFailsExactlyInItsKnownCategories) {
         {"rotate", "NonUnit"},              {"to_matrix", "NonUnit"},          {"error_quaternion", "NonUnit"},
         {"from_axis_angle", "NonUnit"},     {"exp", "ZeroVector"},             {"propagate", "ZeroRate"},
         {"from_rotation_vector", "ZeroVector"}, {"angle_between", "NearlyEqual"}, {"to_rotation_vector", "Identity"},
+        {"to_euler_intrinsic_zyx", "GimbalLock"}, {"to_euler_extrinsic_xyx", "GimbalLock"},
+        {"to_euler_intrinsic_zyx", "NearGimbalLock"}, {"to_euler_intrinsic_zxz", "NonUnit"},
+        {"to_rodrigues", "ParameterSingularity"}, {"to_mrp", "NonUnit"}, {"mrp_shadow", "ZeroVector"},
+        {"from_rodrigues", "Huge"}, {"from_mrp", "Huge"},
     };
     for (const auto& e : expected) EXPECT_TRUE(seen.count(e)) << "naive should fail " << e.first << " on " << e.second;
 }

@@ -6,6 +6,7 @@
 #include "subject.hpp"
 
 #include <quatref/fast/operations.hpp>
+#include <quatref/fast/parameterizations.hpp>
 
 #include <string>
 
@@ -59,6 +60,21 @@ struct fast_adapter {
     static vec3_d to_rotation_vector(const quat_d& q) { return out(f::to_rotation_vector(in(q))); }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(f::slerp(in(a), in(b), t)); }
     static double angle_between(const quat_d& a, const quat_d& b) { return f::angle_between(in(a), in(b)); }
+    // CONVENTIONS.md sections 13-14.
+    static quat_d from_euler(const std::string& seq, const vec3_d& a) {
+        return out(f::from_euler(f::euler_sequence_from_name(seq), in(a)));
+    }
+    static vec3_d to_euler(const std::string& seq, const quat_d& q) {
+        return out(f::to_euler(f::euler_sequence_from_name(seq), in(q)));
+    }
+    static vec3_d to_rodrigues(const quat_d& q) { return out(f::to_rodrigues(in(q))); }
+    static quat_d from_rodrigues(const vec3_d& g) { return out(f::from_rodrigues(in(g))); }
+    static vec3_d compose_rodrigues(const vec3_d& g2, const vec3_d& g1) { return out(f::compose_rodrigues(in(g2), in(g1))); }
+    static vec3_d rodrigues_rate(const vec3_d& g, const vec3_d& w) { return out(f::rodrigues_rate(in(g), in(w))); }
+    static vec3_d to_mrp(const quat_d& q) { return out(f::to_mrp(in(q))); }
+    static quat_d from_mrp(const vec3_d& p) { return out(f::from_mrp(in(p))); }
+    static vec3_d mrp_shadow(const vec3_d& p) { return out(f::mrp_shadow(in(p))); }
+    static vec3_d mrp_rate(const vec3_d& p, const vec3_d& w) { return out(f::mrp_rate(in(p), in(w))); }
 };
 
 }  // namespace quatref::vec::fast_subject

@@ -45,6 +45,17 @@
 //                        acos/sin(th) quotient loses accuracy just below the cut-off.
 //   angle_between        2 acos(min(1,|d|)): an angle below ~2e-8 comes out 0,
 //                        ~sqrt(u) absolute error near 0; assumes unit inputs.
+//   to_euler             the angles read off the unit-only matrix with asin
+//                        (Tait-Bryan) or acos (proper) for the middle angle: NaN
+//                        when rounding puts the entry beyond 1, half the digits
+//                        lost near gimbal lock, and at gimbal lock atan2(0, 0) for
+//                        the other two (the wrong rotation); non-unit q wrong.
+//   from_euler           the product of the three axis quaternions: fine.
+//   to_rodrigues         v / w: inf or NaN at a half turn (not an error).
+//   from_rodrigues       [1, g] / sqrt(1 + |g|^2) unscaled: |g|^2 overflows.
+//   to_mrp               v / (1 + w) after flipping to w >= 0: assumes |q| = 1.
+//   from_mrp, mrp_shadow |p|^2 unscaled: overflow and underflow; -p/0 at p = 0.
+//   compose_rodrigues, rodrigues_rate, mrp_rate: the formulas, unscaled, unchecked.
 #include "builtin_adapters.hpp"
 
 #include <algorithm>
@@ -183,6 +194,89 @@ quat_d naive_adapter::slerp(const quat_d& a, const quat_d& b_in, double t) {
 
 double naive_adapter::angle_between(const quat_d& a, const quat_d& b) {
     return 2 * std::acos(std::min(1.0, std::abs(dot(a, b))));
+}
+
+namespace {
+struct axes {
+    int i, j, k;
+    bool extrinsic;
+};
+axes parse_axes(const std::string& seq) {  // "intrinsic_zyx": the letters after the underscore
+    const std::string t = seq.substr(seq.size() - 3);
+    return {t[0] - 'x', t[1] - 'x', t[2] - 'x', seq.rfind("extrinsic", 0) == 0};
+}
+quat_d axis_q(int a, double angle) {
+    quat_d q{std::cos(angle / 2), 0, 0, 0};
+    (a == 0 ? q.x : a == 1 ? q.y : q.z) = std::sin(angle / 2);
+    return q;
+}
+/// The textbook unit-quaternion matrix R(q) (1 - 2(y^2 + z^2), ...).
+void unit_matrix(const quat_d& q, double r[3][3]) {
+    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    const double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                            {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                            {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) r[a][b] = m[a][b];
+}
+vec3_d intrinsic_from_matrix(int i, int j, int k, const double r[3][3]) {
+    const int l = 3 - i - j;
+    const double s = (j - i + 3) % 3 == 1 ? 1 : -1;
+    if (i == k)
+        return {std::atan2(r[j][i], -s * r[l][i]), std::acos(r[i][i]), std::atan2(r[i][j], s * r[i][l])};
+    return {std::atan2(-s * r[j][l], r[l][l]), std::asin(s * r[i][l]), std::atan2(-s * r[i][j], r[i][i])};
+}
+vec3_d cross3(const vec3_d& a, const vec3_d& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+double dot3(const vec3_d& a, const vec3_d& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+}  // namespace
+
+quat_d naive_adapter::from_euler(const std::string& seq, const vec3_d& a) {
+    const axes s = parse_axes(seq);
+    const quat_d qa = axis_q(s.i, a.x), qb = axis_q(s.j, a.y), qc = axis_q(s.k, a.z);
+    return s.extrinsic ? mul(mul(qc, qb), qa) : mul(mul(qa, qb), qc);
+}
+vec3_d naive_adapter::to_euler(const std::string& seq, const quat_d& q) {
+    const axes s = parse_axes(seq);
+    double r[3][3];
+    unit_matrix(q, r);
+    if (!s.extrinsic) return intrinsic_from_matrix(s.i, s.j, s.k, r);
+    const vec3_d v = intrinsic_from_matrix(s.k, s.j, s.i, r);
+    return {v.z, v.y, v.x};
+}
+vec3_d naive_adapter::to_rodrigues(const quat_d& q) { return {q.x / q.w, q.y / q.w, q.z / q.w}; }
+quat_d naive_adapter::from_rodrigues(const vec3_d& g) {
+    const double r = 1 / std::sqrt(1 + dot3(g, g));
+    return {r, r * g.x, r * g.y, r * g.z};
+}
+vec3_d naive_adapter::compose_rodrigues(const vec3_d& g2, const vec3_d& g1) {
+    const vec3_d c = cross3(g2, g1);
+    const double d = 1 - dot3(g2, g1);
+    return {(g1.x + g2.x + c.x) / d, (g1.y + g2.y + c.y) / d, (g1.z + g2.z + c.z) / d};
+}
+vec3_d naive_adapter::rodrigues_rate(const vec3_d& g, const vec3_d& w) {
+    const vec3_d c = cross3(g, w);
+    const double d = dot3(g, w);
+    return {0.5 * (w.x + c.x + d * g.x), 0.5 * (w.y + c.y + d * g.y), 0.5 * (w.z + c.z + d * g.z)};
+}
+vec3_d naive_adapter::to_mrp(const quat_d& q_in) {
+    const quat_d q = q_in.w < 0 ? neg(q_in) : q_in;
+    return {q.x / (1 + q.w), q.y / (1 + q.w), q.z / (1 + q.w)};
+}
+quat_d naive_adapter::from_mrp(const vec3_d& p) {
+    const double p2 = dot3(p, p);
+    return {(1 - p2) / (1 + p2), 2 * p.x / (1 + p2), 2 * p.y / (1 + p2), 2 * p.z / (1 + p2)};
+}
+vec3_d naive_adapter::mrp_shadow(const vec3_d& p) {
+    const double p2 = dot3(p, p);
+    return {-p.x / p2, -p.y / p2, -p.z / p2};
+}
+vec3_d naive_adapter::mrp_rate(const vec3_d& p, const vec3_d& w) {
+    const vec3_d c = cross3(p, w);
+    const double p2 = dot3(p, p), d = dot3(p, w);
+    return {0.25 * ((1 - p2) * w.x + 2 * c.x + 2 * d * p.x), 0.25 * ((1 - p2) * w.y + 2 * c.y + 2 * d * p.y),
+            0.25 * ((1 - p2) * w.z + 2 * c.z + 2 * d * p.z)};
 }
 
 std::unique_ptr<subject> make_naive_subject() { return make_static_subject<naive_adapter>(); }

@@ -117,6 +117,27 @@ template <class D> double reference_adapter<D>::angle_between(const quat_d& a, c
     return ref::angle_between(in<D>(a), in<D>(b));
 }
 
+template <class D> quat_d reference_adapter<D>::from_euler(const std::string& seq, const vec3_d& angles) {
+    return out(ref::from_euler(ref::parse_euler_sequence(seq), in<D>(angles)));
+}
+template <class D> vec3_d reference_adapter<D>::to_euler(const std::string& seq, const quat_d& q) {
+    return out(ref::to_euler(ref::parse_euler_sequence(seq), in<D>(q)));
+}
+template <class D> vec3_d reference_adapter<D>::to_rodrigues(const quat_d& q) { return out(ref::to_rodrigues(in<D>(q))); }
+template <class D> quat_d reference_adapter<D>::from_rodrigues(const vec3_d& g) { return out(ref::from_rodrigues(in<D>(g))); }
+template <class D> vec3_d reference_adapter<D>::compose_rodrigues(const vec3_d& g2, const vec3_d& g1) {
+    return out(ref::compose_rodrigues(in<D>(g2), in<D>(g1)));
+}
+template <class D> vec3_d reference_adapter<D>::rodrigues_rate(const vec3_d& g, const vec3_d& w) {
+    return out(ref::rodrigues_rate(in<D>(g), in<D>(w)));
+}
+template <class D> vec3_d reference_adapter<D>::to_mrp(const quat_d& q) { return out(ref::to_mrp(in<D>(q))); }
+template <class D> quat_d reference_adapter<D>::from_mrp(const vec3_d& p) { return out(ref::from_mrp(in<D>(p))); }
+template <class D> vec3_d reference_adapter<D>::mrp_shadow(const vec3_d& p) { return out(ref::mrp_shadow(in<D>(p))); }
+template <class D> vec3_d reference_adapter<D>::mrp_rate(const vec3_d& p, const vec3_d& w) {
+    return out(ref::mrp_rate(in<D>(p), in<D>(w)));
+}
+
 template struct reference_adapter<double>;
 template struct reference_adapter<float>;
 

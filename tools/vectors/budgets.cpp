@@ -31,7 +31,18 @@ budget_info budget_for(const operation_info& op) {
         {"to_rotation_vector", {24, "to_rotation_vector"}},
         {"slerp", {36, "slerp"}},
         {"angle_between", {24, "angle_between"}},
+        {"to_rodrigues", {4, "to_rodrigues"}},
+        {"from_rodrigues", {8, "from_rodrigues"}},
+        {"compose_rodrigues", {4, "compose_rodrigues"}},
+        {"rodrigues_rate", {6, "rodrigues_rate"}},
+        {"to_mrp", {5, "to_mrp"}},
+        {"from_mrp", {10, "from_mrp"}},
+        {"mrp_shadow", {4, "mrp_shadow"}},
+        {"mrp_rate", {19, "mrp_rate"}},
     };
+    // The 24 sequences share one derivation each (vectors/README.md).
+    if (op.name.rfind("from_euler_", 0) == 0) return {40, "from_euler"};
+    if (op.name.rfind("to_euler_", 0) == 0) return {80, "to_euler"};
     return table.at(op.name);
 }
 

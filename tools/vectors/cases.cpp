@@ -9,6 +9,7 @@
 // clang differ), so draws go into named variables or braced lists, whose
 // elements are evaluated in order.
 #include "cases.hpp"
+#include "cases_support.hpp"
 
 #include <quatref/reference.hpp>
 
@@ -20,15 +21,9 @@
 
 namespace quatref::vec {
 
-namespace {
-
-using mp = quatref::ref::mpfr_real;
-using Q = std::vector<double>;  // (w, x, y, z)
-using V = std::vector<double>;  // (x, y, z)
+namespace cases_detail {
 
 double rd(const mp& x) { return static_cast<double>(x); }  // correctly rounded (mpfr_get_d, nearest)
-const double inf = std::numeric_limits<double>::infinity();
-const double nan_ = std::numeric_limits<double>::quiet_NaN();
 
 Q unit_random(double_source& s) {
     // Marsaglia (1972): two points in the unit disc give a uniform point on S^3.
@@ -83,24 +78,6 @@ std::vector<double> matrix_of(const Q& q, bool passive) {
 
 double trace9(const std::vector<double>& m) { return m[0] + m[4] + m[8]; }
 
-class builder {
-public:
-    builder(const operation_info& op, const convention_spec& conv, std::uint64_t seed)
-        : op_(op), conv_(conv), src_(seed) {}
-
-    void add(values in, std::vector<std::string> flags, std::string comment, std::string ambiguity = "") {
-        out_.push_back({op_.name, conv_, std::move(in), std::move(flags), std::move(comment), std::move(ambiguity)});
-    }
-    double_source& src() { return src_; }
-    std::vector<test_case> take() { return std::move(out_); }
-    const convention_spec& conv() const { return conv_; }
-
-private:
-    const operation_info& op_;
-    convention_spec conv_;
-    double_source src_;
-    std::vector<test_case> out_;
-};
 
 /// Quaternion inputs of every class, for operations on one quaternion.
 /// `domain` adds the classes that must be refused (zero, non-finite).
@@ -160,7 +137,9 @@ void quaternion_classes(builder& b, long n, bool domain, bool rotation_like,
     }
 }
 
-}  // namespace
+}  // namespace cases_detail
+
+using namespace cases_detail;
 
 double double_source::uniform() { return static_cast<double>(g_.next() >> 11) * 0x1p-52 - 1.0; }
 double double_source::uniform(double lo, double hi) {
@@ -213,13 +192,22 @@ const std::map<std::string, std::string>& flag_notes() {
         {"Antipodal", "the two quaternions have a negative dot product: the shorter arc goes through -q"},
         {"Orthogonal", "the two quaternions have dot product 0: rotations pi apart, two shortest arcs"},
         {"Extrapolation", "slerp parameter outside [0, 1]"},
+        {"GimbalLock", "Euler angles exactly at gimbal lock (middle angle +-pi/2 Tait-Bryan, 0 or pi proper): only "
+                       "the sum or difference of the other two is determined; asin(1.0000001) and 0/0 live here"},
+        {"NearGimbalLock", "Euler angles 1e-3 .. 1e-12 (or 1 ulp) from gimbal lock: the first and third angles are "
+                           "ill-conditioned, the rotation they make is not"},
+        {"GimbalLockUlp", "one component 1 ulp from an exact gimbal lock: a tolerance-based lock test snaps here"},
+        {"AngleWrap", "an Euler angle at or near +-pi, where the canonical range (-pi, pi] wraps"},
+        {"ParameterSingularity", "a rotation the parameter set cannot represent (Gibbs vector of a half turn, a "
+                                 "composition turning by pi): the operation must refuse it"},
+        {"ShadowSet", "modified Rodrigues parameters with |p| > 1 (the shadow set of -q)"},
     };
     return notes;
 }
 
 const std::map<std::string, std::string>& ambiguity_notes() {
     static const std::map<std::string, std::string> notes = {
-        {"EitherAxisSignAtPi", "at angle pi, axis n and -n (rotation vector r and -r) are the same rotation; "
+        {"EitherAxisSignAtPi", "at angle pi, axis n and -n (rotation vector r and -r, MRP p and -p) are the same rotation; "
                                "`alternatives` lists both"},
         {"EitherArcAtOrthogonal", "when q0.q1 = 0 both arcs are shortest; `alternatives` lists the result along "
                                   "each"},
@@ -232,7 +220,7 @@ void infer_ambiguity(test_case& c) {
     for (const auto& v : c.inputs)
         for (double x : v)
             if (!std::isfinite(x)) return;
-    if ((c.op == "to_axis_angle" || c.op == "to_rotation_vector") && c.inputs[0][0] == 0 &&
+    if ((c.op == "to_axis_angle" || c.op == "to_rotation_vector" || c.op == "to_mrp") && c.inputs[0][0] == 0 &&
         !(c.inputs[0][1] == 0 && c.inputs[0][2] == 0 && c.inputs[0][3] == 0))
         c.ambiguity = "EitherAxisSignAtPi";
     if (c.op == "slerp") {
@@ -528,6 +516,8 @@ std::vector<test_case> build_cases(const operation_info& op, const convention_sp
             const Q a = unit_random(s), c = unit_random(s);
             b.add(wrap(a, c, {nan_}), {"NonFinite"}, "NaN t");
         }
+    } else if (!build_parameter_cases(b, op, n)) {
+        throw std::invalid_argument("build_cases: no cases for operation " + name);
     }
     // Ambiguities the builder can recognise from the input: a half turn's axis.
     std::vector<test_case> out = b.take();
@@ -539,6 +529,7 @@ std::vector<test_case> build_cases(const operation_info& op, const convention_sp
                 for (double& x : v) x = to_binary32_input(x);
             c.comment += " (binary32: rounded to float, exponents beyond +-60 compressed)";
         }
+    flag_gimbal_lock(out, op);
     // Every quaternion input (and rotation axis) that is not unit to 2^-40 is
     // flagged NonUnit, whatever class it was built for: formulas that assume
     // |q| = 1 fail on all of them (e.g. the random components in [-1, 1)).
@@ -581,7 +572,11 @@ std::vector<test_case> build_cases(const operation_info& op, const convention_sp
             const mp angle = mp(2) * atan2(sqrt(vn2), mp(abs(cw)));
             if (angle < mp(1) / mp(2)) c.flags.push_back("AngleBelowHalf");
         }
-    if (name == "to_axis_angle" || name == "to_rotation_vector")
+    if (name == "to_rodrigues")  // a half turn has no Gibbs vector: an invalid test, named
+        for (auto& c : out)
+            if (c.inputs[0][0] == 0 && !(c.inputs[0][1] == 0 && c.inputs[0][2] == 0 && c.inputs[0][3] == 0))
+                c.flags.push_back("ParameterSingularity");
+    if (name == "to_axis_angle" || name == "to_rotation_vector" || name == "to_mrp")
         for (auto& c : out) {
             const auto& q = c.inputs[0];
             if (q[0] == 0 && !(q[1] == 0 && q[2] == 0 && q[3] == 0) && std::isfinite(q[1]) && std::isfinite(q[2]) &&

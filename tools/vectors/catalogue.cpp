@@ -27,6 +27,7 @@ const char* name_of(metric m) {
         case metric::ulp: return "ulp";
         case metric::normwise: return "normwise";
         case metric::rotation: return "rotation";
+        case metric::euler: return "euler";
     }
     return "?";
 }
@@ -34,6 +35,7 @@ metric metric_from(const std::string& s) {
     if (s == "ulp") return metric::ulp;
     if (s == "normwise") return metric::normwise;
     if (s == "rotation") return metric::rotation;
+    if (s == "euler") return metric::euler;
     throw std::invalid_argument("unknown metric '" + s + "'");
 }
 const char* name_of(result r) {
@@ -54,7 +56,8 @@ result result_from(const std::string& s) {
 const std::vector<operation_info>& operations() {
     using k = kind;
     using m = metric;
-    static const std::vector<operation_info> ops = {
+    static const std::vector<operation_info> ops = [] {
+    std::vector<operation_info> ops = {
         {"add", "algebra", {{"a", k::quat}, {"b", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "4"},
         {"subtract", "algebra", {{"a", k::quat}, {"b", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "4"},
         {"scale", "algebra", {{"s", k::scalar}, {"a", k::quat}}, {{"q", k::quat}}, m::ulp, false, false, "4"},
@@ -85,8 +88,38 @@ const std::vector<operation_info>& operations() {
          false, "-"},
         {"angle_between", "slerp", {{"a", k::quat}, {"b", k::quat}}, {{"angle", k::scalar}}, m::normwise, false,
          false, "-"},
+        // CONVENTIONS.md section 14 (the design document's section 5 names them).
+        {"to_rodrigues", "rodrigues", {{"q", k::quat}}, {{"g", k::vec3}}, m::normwise, false, false, "sec. 5"},
+        {"from_rodrigues", "rodrigues", {{"g", k::vec3}}, {{"q", k::quat}}, m::rotation, false, false, "sec. 5"},
+        {"compose_rodrigues", "rodrigues", {{"g2", k::vec3}, {"g1", k::vec3}}, {{"g", k::vec3}}, m::normwise, false,
+         false, "sec. 5, 5"},
+        {"rodrigues_rate", "rodrigues", {{"g", k::vec3}, {"w", k::vec3}}, {{"g_dot", k::vec3}}, m::normwise, false,
+         false, "sec. 5, 24"},
+        {"to_mrp", "rodrigues", {{"q", k::quat}}, {{"p", k::vec3}}, m::normwise, false, false, "sec. 5"},
+        {"from_mrp", "rodrigues", {{"p", k::vec3}}, {{"q", k::quat}}, m::rotation, false, false, "sec. 5"},
+        {"mrp_shadow", "rodrigues", {{"p", k::vec3}}, {{"p", k::vec3}}, m::ulp, false, false, "sec. 5"},
+        {"mrp_rate", "rodrigues", {{"p", k::vec3}, {"w", k::vec3}}, {{"p_dot", k::vec3}}, m::normwise, false, false,
+         "sec. 5, 24"},
     };
+    // CONVENTIONS.md section 13: one pair of operations per sequence, intrinsic
+    // then extrinsic, Tait-Bryan then proper Euler.
+    for (const char* sense : {"intrinsic_", "extrinsic_"})
+        for (const char* axes : {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"}) {
+            const std::string seq = std::string(sense) + axes;
+            ops.push_back({"from_euler_" + seq, "euler", {{"angles", k::vec3}}, {{"q", k::quat}}, m::rotation, false,
+                           false, "sec. 5"});
+            ops.push_back({"to_euler_" + seq, "euler", {{"q", k::quat}}, {{"angles", k::vec3}}, m::euler, false, false,
+                           "sec. 5"});
+        }
     return ops;
+    }();
+    return ops;
+}
+
+std::string euler_sequence_of(const std::string& op) {
+    for (const char* prefix : {"from_euler_", "to_euler_"})
+        if (op.rfind(prefix, 0) == 0) return op.substr(std::string(prefix).size());
+    return "";
 }
 
 const operation_info& operation(const std::string& name) {

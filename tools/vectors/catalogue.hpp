@@ -26,6 +26,7 @@ enum class metric {
     ulp,       ///< max over components of |c - x| / ulp(x)
     normwise,  ///< max over components of |c - x| / (u * scale), scale given per test
     rotation,  ///< max(angle between the rotations of c and x, | |c| - 1 |) / u, double cover folded
+    euler,     ///< Euler angles: max(angle between the rotations they make, angle error / kappa, range excess) / u
 };
 const char* name_of(metric m);
 metric metric_from(const std::string& s);
@@ -61,6 +62,10 @@ struct operation_info {
 };
 
 const std::vector<operation_info>& operations();
+
+/// For the Euler-angle operations ("from_euler_intrinsic_zyx", "to_euler_extrinsic_xyx", ...):
+/// the sequence's name ("intrinsic_zyx"); empty for every other operation.
+std::string euler_sequence_of(const std::string& op_name);
 /// Throws std::invalid_argument for an unknown name.
 const operation_info& operation(const std::string& name);
 

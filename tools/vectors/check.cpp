@@ -1,4 +1,5 @@
 #include "check.hpp"
+#include "euler_metric.hpp"
 #include "manifest.hpp"
 
 #include "numbers.hpp"
@@ -313,7 +314,7 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
                 for (const auto& a : alts) read_answer(a);
             }
             double scale = 1;
-            if (op->m == metric::normwise && res != result::invalid) {
+            if ((op->m == metric::normwise || op->m == metric::euler) && res != result::invalid) {
                 try {
                     scale = parse_hex(str_field(t, "scale", file, id));
                 } catch (const std::invalid_argument& e) {
@@ -363,7 +364,10 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
                     err = INFINITY;
                     bool first = true;
                     for (const auto& [rounded, exact_value] : answers) {
-                        const double e = measure(op->m, cr.outputs, exact_value, rounded, scale, conv.single());
+                        const double e = op->m == metric::euler
+                                             ? euler_error(euler_sequence_of(op->name), cr.outputs[0], exact_value[0],
+                                                           scale, conv.single())
+                                             : measure(op->m, cr.outputs, exact_value, rounded, scale, conv.single());
                         const long n = correctly_rounded_components(op->m, cr.outputs, rounded);
                         if (first || e < err || (e == err && n > rounded_right)) err = e, rounded_right = n;
                         first = false;

@@ -123,6 +123,52 @@ std::vector<outputs<T>> compute(const test_case& c, T& scale) {
         return out;
     }
     if (op == "angle_between") return single({angle_between(q_of<T>(in[0]), q_of<T>(in[1]))});
+    if (const std::string seq = euler_sequence_of(op); !seq.empty()) {
+        const euler_sequence es = parse_euler_sequence(seq);
+        if (op.rfind("from_", 0) == 0) return single(fl(from_euler(es, v_of<T>(in[0]))));
+        // to_euler: the scale is the angles' condition number kappa = 1/|cos b|
+        // (Tait-Bryan) or 1/|sin b| (proper), infinite at gimbal lock, where
+        // only the rotation and the ranges are judged (vectors/README.md).
+        const quat<T> q = q_of<T>(in[0]);
+        const vec3<T> e = to_euler(es, q);
+        using std::cos;
+        using std::sin;
+        const T cb = es.proper() ? sin(e.y) : cos(e.y);
+        scale = at_gimbal_lock(es, q) || cb == T(0) ? std::numeric_limits<T>::infinity() : T(1) / detail::abs_of(cb);
+        return single(fl(e));
+    }
+    // CONVENTIONS.md section 14; the normwise scales are those of vectors/README.md.
+    if (op == "to_rodrigues") {
+        const vec3<T> g = to_rodrigues(q_of<T>(in[0]));
+        scale = length(g);
+        return single(fl(g));
+    }
+    if (op == "from_rodrigues") return single(fl(from_rodrigues(v_of<T>(in[0]))));
+    if (op == "compose_rodrigues") {
+        const vec3<T> g2 = v_of<T>(in[0]), g1 = v_of<T>(in[1]);
+        const vec3<T> g = compose_rodrigues(g2, g1);
+        const T n1 = length(g1), n2 = length(g2);
+        scale = (n1 + n2 + n1 * n2 + length(g) * (T(1) + n1 * n2)) / detail::abs_of(T(1) - dot(g2, g1));
+        return single(fl(g));
+    }
+    if (op == "rodrigues_rate") {
+        const vec3<T> g = v_of<T>(in[0]), w = v_of<T>(in[1]);
+        scale = (T(1) + length(g)) * (T(1) + length(g)) * length(w) / T(2);
+        return single(fl(rodrigues_rate(g, w)));
+    }
+    if (op == "to_mrp") {
+        const vec3<T> p = to_mrp(q_of<T>(in[0]));
+        std::vector<outputs<T>> out = {{fl(p)}};
+        if (c.ambiguity == "EitherAxisSignAtPi") out.push_back({fl(-p)});
+        return out;
+    }
+    if (op == "from_mrp") return single(fl(from_mrp(v_of<T>(in[0]))));
+    if (op == "mrp_shadow") return single(fl(mrp_shadow(v_of<T>(in[0]))));
+    if (op == "mrp_rate") {
+        const vec3<T> p = v_of<T>(in[0]), w = v_of<T>(in[1]);
+        scale = (T(1) + length(p)) * (T(1) + length(p)) * length(w) / T(4);
+        return single(fl(mrp_rate(p, w)));
+    }
     throw std::invalid_argument("evaluate: no reference for operation " + op);
 }
 
@@ -162,7 +208,8 @@ bool near_midpoint(const T& x, double rounded, bool exact_ties_ok, bool single) 
 /// inputs: at 2325 bits their results are exact (or a correctly rounded quotient).
 bool polynomial_op(const std::string& op) {
     return op == "add" || op == "subtract" || op == "scale" || op == "conjugate" || op == "product" ||
-           op == "squared_norm" || op == "derivative" || op == "to_matrix";
+           op == "squared_norm" || op == "derivative" || op == "to_matrix" || op == "to_rodrigues" ||
+           op == "compose_rodrigues" || op == "rodrigues_rate" || op == "mrp_shadow" || op == "mrp_rate";
 }
 
 template <class A, class B>

@@ -180,7 +180,7 @@ std::optional<std::string> test_line(const test_case& c, const operation_info& o
         t["expected"] = named_values(op.outputs, ev.answers[0].rounded, c.conv.storage);
         t["exact"] = named_exact(op.outputs, ev.answers[0].exact, c.conv.storage);
     }
-    if (op.m == metric::normwise) t["scale"] = format_hex(ev.scale);
+    if (op.m == metric::normwise || op.m == metric::euler) t["scale"] = format_hex(ev.scale);
     const double base = budget_for(op).budget;
     if (op.name == "from_matrix" && std::find(c.flags.begin(), c.flags.end(), "NonOrthogonal") != c.flags.end())
         t["budget"] = non_orthogonal_budget(base, orthogonality_defect(c.inputs[0]), c.conv.single());

@@ -117,7 +117,26 @@ public:
             QUATREF_DISPATCH(to_rotation_vector, to_quat(in[0]))
             QUATREF_DISPATCH(slerp, to_quat(in[0]), to_quat(in[1]), in[2][0])
             QUATREF_DISPATCH(angle_between, to_quat(in[0]), to_quat(in[1]))
+            QUATREF_DISPATCH(to_rodrigues, to_quat(in[0]))
+            QUATREF_DISPATCH(from_rodrigues, to_vec3(in[0]))
+            QUATREF_DISPATCH(compose_rodrigues, to_vec3(in[0]), to_vec3(in[1]))
+            QUATREF_DISPATCH(rodrigues_rate, to_vec3(in[0]), to_vec3(in[1]))
+            QUATREF_DISPATCH(to_mrp, to_quat(in[0]))
+            QUATREF_DISPATCH(from_mrp, to_vec3(in[0]))
+            QUATREF_DISPATCH(mrp_shadow, to_vec3(in[0]))
+            QUATREF_DISPATCH(mrp_rate, to_vec3(in[0]), to_vec3(in[1]))
 #undef QUATREF_DISPATCH
+            // The 24 Euler sequences: one function each way, given the
+            // sequence's name ("intrinsic_zyx"; CONVENTIONS.md section 13).
+            if (const std::string seq = euler_sequence_of(op); !seq.empty()) {
+                if (op.rfind("from_", 0) == 0) {
+                    if constexpr (requires { A::from_euler(seq, to_vec3(in[0])); })
+                        return {call_result::status::ok, outs(A::from_euler(seq, to_vec3(in[0]))), {}};
+                } else if constexpr (requires { A::to_euler(seq, to_quat(in[0])); }) {
+                    return {call_result::status::ok, outs(A::to_euler(seq, to_quat(in[0]))), {}};
+                }
+                return {call_result::status::unsupported, {}, {}};
+            }
         } catch (const std::exception& e) {
             return {call_result::status::error, {}, e.what()};
         }

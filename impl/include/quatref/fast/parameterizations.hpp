@@ -487,7 +487,10 @@ inline vec3 rodrigues_rate(const vec3& g, const vec3& w) {
 /// leave the safe range. Refuses NaN, infinity and the zero quaternion.
 inline vec3 to_mrp(const quat& q) {
     const double q2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-    const quat s = detail::canonical(detail::safe_sum_of_squares(q2) ? q : detail::scaled(q, "to_mrp").s);
+    // The canonical sign of q itself: scaling by a power of two can flush a
+    // tiny q0 (2^-551 beside 2^994) to 0 and flip the sign the canonical rule picks.
+    const quat c = detail::canonical(q);
+    const quat s = detail::safe_sum_of_squares(q2) ? c : detail::scaled(c, "to_mrp").s;
     const double d = std::sqrt(detail::sum_sq(s)) + s.w;  // s.w >= 0
     return {s.x / d, s.y / d, s.z / d};
 }

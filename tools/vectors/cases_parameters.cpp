@@ -1,0 +1,262 @@
+// Case builders for the other attitude parameterizations
+// (reference/CONVENTIONS.md sections 13-14): Euler angles in every sequence,
+// Rodrigues and modified Rodrigues parameters. Same rules as cases.cpp: our
+// own integer-to-double mapping, transcendental values computed in MPFR and
+// rounded once, at most one draw per full-expression argument list.
+#include "cases_support.hpp"
+
+#include <quatref/reference.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace quatref::vec::cases_detail {
+
+namespace {
+
+namespace r = quatref::ref;
+
+Q round_quat(const r::quat<mp>& q) { return {rd(q.w), rd(q.x), rd(q.y), rd(q.z)}; }
+
+/// b at gimbal lock for s: +pi/2 or -pi/2 (Tait-Bryan), 0 or pi (proper).
+mp lock_angle(const r::euler_sequence& s, bool upper) {
+    if (s.proper()) return upper ? mp(0) : r::pi<mp>();
+    return upper ? r::pi<mp>() / mp(2) : -r::pi<mp>() / mp(2);
+}
+/// The same b moved by d towards the inside of the range.
+mp inside(const r::euler_sequence& s, bool upper, const mp& d) {
+    const mp b = lock_angle(s, upper);
+    return s.proper() ? (upper ? b + d : b - d) : (upper ? b - d : b + d);
+}
+
+/// Angles in the canonical ranges of s (a, c in [-pi, pi), b in its range).
+V canonical_angles(const r::euler_sequence& s, double_source& src) {
+    const double a = src.uniform(-3.14159, 3.14159), c = src.uniform(-3.14159, 3.14159);
+    const double b = s.proper() ? src.uniform(0, 3.14159) : src.uniform(-1.5707, 1.5707);
+    return {a, b, c};
+}
+
+/// A quaternion exactly at gimbal lock of s (its intrinsic reading), free pair (x, y):
+/// Tait-Bryan q0 = +-qj, qi = +-ql'; proper qj = ql = 0 (b = 0) or q0 = qi = 0 (b = pi).
+Q locked_quaternion(const r::euler_sequence& seq, bool upper, double x, double y) {
+    const r::euler_sequence s = seq.extrinsic ? seq.reversed() : seq;
+    Q q = {0, 0, 0, 0};
+    const double sg = s.parity();
+    auto at = [&](int axis) -> double& { return q[static_cast<std::size_t>(axis + 1)]; };
+    if (s.proper()) {
+        if (upper) q[0] = x, at(s.i) = y;
+        else at(s.j) = x, at(s.other()) = sg * y;
+    } else {
+        const double k = upper ? 1 : -1;
+        q[0] = x, at(s.j) = k * x, at(s.i) = y, at(s.other()) = sg * k * y;
+    }
+    return q;
+}
+
+void from_euler_cases(builder& b, const r::euler_sequence& s, long n) {
+    auto& src = b.src();
+    const long nr = std::max(8L, n / 8);
+    for (long i = 0; i < nr; ++i) b.add({canonical_angles(s, src)}, {"Random"}, "angles in the canonical ranges");
+    for (long i = 0; i < nr / 2; ++i)
+        b.add({V{src.uniform(-10, 10), src.uniform(-10, 10), src.uniform(-10, 10)}}, {"AngleAbovePi"},
+              "angles in [-10, 10): outside the canonical ranges");
+    if (b.conv().storage == "scalar_last") return;  // the storage is all such a group tests
+    for (bool upper : {true, false}) {
+        b.add({V{src.uniform(-3, 3), rd(lock_angle(s, upper)), src.uniform(-3, 3)}}, {"GimbalLock"},
+              "middle angle the double nearest the gimbal lock");
+        for (int k = 3; k <= 12; k += 3) {
+            const V a = {src.uniform(-3, 3), rd(inside(s, upper, mp(1) / pow(mp(10), k))), src.uniform(-3, 3)};
+            b.add({a}, {"NearGimbalLock"}, "middle angle 1e-" + std::to_string(k) + " from gimbal lock");
+        }
+    }
+    const double p = rd(r::pi<mp>());
+    b.add({V{p, s.proper() ? 1.0 : 0.5, -p}}, {"AngleWrap"}, "first and third angles +-pi (rounded)");
+    b.add({V{0, 0, 0}}, {"Structured", "Identity"}, "all angles zero");
+    b.add({V{std::ldexp(1.0, 30), -std::ldexp(3.0, 28), 12345.0}}, {"AngleAbovePi"}, "angles ~ 2^30");
+    b.add({V{nan_, 0, 0}}, {"NonFinite"}, "NaN angle");
+    b.add({V{0, inf, 0}}, {"NonFinite"}, "infinite angle");
+}
+
+void to_euler_cases(builder& b, const r::euler_sequence& s, long n) {
+    auto& src = b.src();
+    const long nr = std::max(8L, n / 8);
+    for (long i = 0; i < nr; ++i) b.add({random_quat(src)}, {"Random"}, "components uniform in [-1, 1)");
+    for (long i = 0; i < nr / 2; ++i) b.add({unit_random(src)}, {"Random"}, "uniform rotation (unit to rounding)");
+    for (bool upper : {true, false}) {
+        const Q u = unit_random(src);
+        b.add({locked_quaternion(s, upper, u[0], u[1])}, {"GimbalLock"}, "exactly at gimbal lock");
+    }
+    if (b.conv().storage == "scalar_last") return;
+    for (long i = 0; i < nr / 4; ++i) {
+        const int k = static_cast<int>(src.below(61)) - 30;
+        b.add({scaled(unit_random(src), k == 0 ? 7 : k)}, {"NonUnit"}, "unit quaternion times 2^k, |k| <= 30");
+    }
+    {
+        const int kh = 900 + static_cast<int>(src.below(100)), kt = -1000 + static_cast<int>(src.below(100));
+        b.add({scaled(unit_random(src), kh)}, {"Huge", "NonUnit"}, "norm 2^900 .. 2^1000: sums overflow unscaled");
+        b.add({scaled(unit_random(src), kt)}, {"Tiny", "NonUnit"}, "norm 2^-1000 .. 2^-900");
+        Q q = random_quat(src);
+        q[src.below(4)] = random_subnormal(src);
+        b.add({scaled(q, -1020)}, {"Subnormal", "Tiny", "NonUnit"}, "components near and below the normal range");
+    }
+    for (bool upper : {true, false}) {
+        for (int i = 0; i < 3; ++i) {
+            const Q u = unit_random(src);
+            const int k = static_cast<int>(src.below(21)) - 10;
+            b.add({locked_quaternion(s, upper, std::ldexp(u[0], k), std::ldexp(u[1], k))}, {"GimbalLock", "NonUnit"},
+                  "exactly at gimbal lock, any scale");
+        }
+        b.add({locked_quaternion(s, upper, 1, 0)}, {"GimbalLock", "Structured"}, "at gimbal lock, integer components");
+        b.add({locked_quaternion(s, upper, 3, -4)}, {"GimbalLock", "Structured"}, "at gimbal lock, integer components");
+        for (int k = 3; k <= 12; ++k) {
+            const V a = {src.uniform(-3, 3), 0, src.uniform(-3, 3)};
+            const r::vec3<mp> ang{mp(a[0]), inside(s, upper, mp(1) / pow(mp(10), k)), mp(a[2])};
+            b.add({round_quat(r::from_euler(s, ang))}, {"NearGimbalLock"},
+                  "middle angle 1e-" + std::to_string(k) + " from gimbal lock");
+        }
+        // One ulp away: an exactly locked quaternion with one component moved by 1 ulp.
+        const Q u = unit_random(src);
+        Q q = locked_quaternion(s, upper, u[0], u[1]);
+        for (double& x : q)
+            if (x != 0) {
+                x = std::nextafter(x, inf);
+                break;
+            }
+        b.add({q}, {"NearGimbalLock", "GimbalLockUlp"}, "one component 1 ulp from an exact gimbal lock");
+    }
+    // First and third angles near the wrap at +-pi, and exactly pi (a half turn).
+    for (int k : {20, 45}) {
+        const mp e = mp(1) / pow(mp(2), k);
+        const V mid = canonical_angles(s, src);
+        b.add({round_quat(r::from_euler(s, r::vec3<mp>{r::pi<mp>() - e, mp(mid[1]), mp(mid[2])}))}, {"AngleWrap"},
+              "first angle pi - 2^-" + std::to_string(k));
+        b.add({round_quat(r::from_euler(s, r::vec3<mp>{mp(mid[0]), mp(mid[1]), e - r::pi<mp>()}))}, {"AngleWrap"},
+              "third angle -pi + 2^-" + std::to_string(k));
+    }
+    {
+        Q q = {0, 0, 0, 0};
+        q[static_cast<std::size_t>(s.i + 1)] = 1;
+        b.add({q}, {"AngleWrap", "ExactlyPi", "Structured"}, "half turn about the first axis: first angle pi");
+    }
+    b.add({Q{1, 0, 0, 0}}, {"Structured", "Identity"}, "the identity");
+    b.add({Q{-1, 0, 0, 0}}, {"Structured", "Identity"}, "-1, the identity's other sign");
+    b.add({Q{0.5, 0.5, 0.5, 0.5}}, {"Structured"}, "120 degrees about (1,1,1)");
+    b.add({Q{0, 0, 0, 0}}, {"ZeroQuaternion"}, "the zero quaternion");
+    b.add({Q{nan_, 0, 0, 0}}, {"NonFinite"}, "NaN component");
+    b.add({Q{1, inf, 0, 0}}, {"NonFinite"}, "infinite component");
+}
+
+/// g = tan(psi/2) n or p = tan(psi/4) n for a random axis, in MPFR, rounded.
+V parameters_of(double_source& src, const mp& psi, bool modified) {
+    const V n = unit_axis(src);
+    const mp t = tan(modified ? psi / mp(4) : psi / mp(2));
+    return {rd(t * mp(n[0])), rd(t * mp(n[1])), rd(t * mp(n[2]))};
+}
+
+void rodrigues_cases(builder& b, const std::string& name, long n) {
+    auto& src = b.src();
+    const long nr = std::max(8L, n / 4);
+    const bool modified = name == "from_mrp" || name == "mrp_shadow" || name == "mrp_rate";
+    if (name == "to_rodrigues" || name == "to_mrp") {
+        quaternion_classes(b, nr, true, true, [](const Q& q) { return values{q}; });
+        return;
+    }
+    if (name == "from_rodrigues" || name == "from_mrp" || name == "mrp_shadow") {
+        for (long i = 0; i < nr; ++i) b.add({random_vec(src)}, {"Random"}, "components in [-1, 1)");
+        for (long i = 0; i < nr / 4; ++i) {
+            const int k = static_cast<int>(src.below(41)) - 20;
+            b.add({scaled(random_vec(src), k)}, {"Random"}, "components times 2^k, |k| <= 20");
+        }
+        for (int k = 10; k <= 50; k += 20) {
+            b.add({parameters_of(src, r::pi<mp>() - mp(1) / pow(mp(2), k), modified)}, {"NearPi"},
+                  "rotation by pi - 2^-" + std::to_string(k) + (modified ? ": |p| ~ 1" : ": |g| ~ 2^" + std::to_string(k + 1)));
+            b.add({parameters_of(src, mp(1) / pow(mp(2), k), modified)}, {"NearIdentity"},
+                  "rotation by 2^-" + std::to_string(k));
+        }
+        if (modified)
+            for (int k = 1; k <= 30; k += 7) {
+                const V p = parameters_of(src, r::pi<mp>() - mp(1) / pow(mp(2), k), true);
+                const mp p2 = mp(p[0]) * mp(p[0]) + mp(p[1]) * mp(p[1]) + mp(p[2]) * mp(p[2]);
+                b.add({V{rd(-mp(p[0]) / p2), rd(-mp(p[1]) / p2), rd(-mp(p[2]) / p2)}}, {"ShadowSet"},
+                      "a shadow set, |p| >= 1");
+            }
+        b.add({scaled(random_vec(src), 600)}, {"Huge"}, "components ~ 2^600: |x|^2 overflows unscaled");
+        b.add({scaled(random_vec(src), -600)}, {"Tiny"}, "components ~ 2^-600: |x|^2 underflows unscaled");
+        {
+            V v = random_vec(src);
+            v[src.below(3)] = random_subnormal(src);
+            b.add({scaled(v, -1000)}, {"Subnormal", "Tiny"}, "components near and below the normal range");
+        }
+        b.add({V{0, 0, 0}}, {"ZeroVector", "Identity"}, "zero: the identity");
+        b.add({V{0, 0.6, -0.8}}, {"Structured"}, modified ? "|p| = 1 exactly: a half turn" : "|g| = 1: a quarter turn");
+        b.add({V{nan_, 0, 0}}, {"NonFinite"}, "NaN");
+        b.add({V{0, -inf, 0}}, {"NonFinite"}, "infinite component");
+        return;
+    }
+    if (name == "compose_rodrigues") {
+        for (long i = 0; i < nr; ++i) b.add({random_vec(src), random_vec(src)}, {"Random"}, "components in [-1, 1)");
+        for (long i = 0; i < nr / 4; ++i) {
+            const int k = static_cast<int>(src.below(11)) - 5;
+            b.add({scaled(random_vec(src), k), scaled(random_vec(src), -k)}, {"Random"}, "scaled by 2^k and 2^-k");
+        }
+        for (int k = 10; k <= 40; k += 15) {  // g2 . g1 = 1 - 2^-k: the composition turns by nearly pi
+            const V g1 = random_vec(src);
+            const mp n2 = mp(g1[0]) * mp(g1[0]) + mp(g1[1]) * mp(g1[1]) + mp(g1[2]) * mp(g1[2]);
+            const mp f = (mp(1) - mp(1) / pow(mp(2), k)) / n2;
+            b.add({V{rd(f * mp(g1[0])), rd(f * mp(g1[1])), rd(f * mp(g1[2]))}, g1}, {"NearPi", "Cancellation"},
+                  "g2 . g1 ~ 1 - 2^-" + std::to_string(k) + ": 1 - g2 . g1 cancels");
+        }
+        b.add({V{0.5, 1, 0}, V{1, 0.5, 5}}, {"ParameterSingularity"}, "g2 . g1 = 1 exactly: the composition turns by pi");
+        b.add({V{0, 0, 0}, random_vec(src)}, {"ZeroVector", "Identity"}, "first the identity");
+        b.add({V{1, 0, 0}, V{-1, 0, 0}}, {"Structured"}, "a turn and its inverse: the identity");
+        b.add({V{nan_, 0, 0}, V{0, 0, 1}}, {"NonFinite"}, "NaN");
+        return;
+    }
+    // rates: rodrigues_rate, mrp_rate
+    for (long i = 0; i < nr; ++i) b.add({random_vec(src), random_vec(src)}, {"Random"}, "parameters and rate in [-1, 1)");
+    for (long i = 0; i < nr / 4; ++i) {
+        const int k = static_cast<int>(src.below(21)) - 10;
+        b.add({scaled(random_vec(src), k), scaled(random_vec(src), -k)},
+              {modified && k > 0 ? "ShadowSet" : "Random"}, "parameters times 2^k, rate times 2^-k");
+    }
+    b.add({parameters_of(src, r::pi<mp>() - mp(1) / pow(mp(2), 20), modified), random_vec(src)}, {"NearPi"},
+          modified ? "|p| ~ 1: 1 - |p|^2 cancels" : "|g| ~ 2^21");
+    b.add({random_vec(src), V{0, 0, 0}}, {"ZeroRate"}, "zero rate");
+    b.add({V{0, 0, 0}, random_vec(src)}, {"ZeroVector", "Identity"}, "at the identity");
+    b.add({V{nan_, 0, 0}, V{0, 0, 1}}, {"NonFinite"}, "NaN parameter");
+    b.add({V{0, 0, 1}, V{0, inf, 0}}, {"NonFinite"}, "infinite rate");
+}
+
+}  // namespace
+
+void flag_gimbal_lock(std::vector<test_case>& cases, const operation_info& op) {
+    const std::string seq = euler_sequence_of(op.name);
+    if (seq.empty() || op.name.rfind("to_", 0) != 0) return;
+    const r::euler_sequence s = r::parse_euler_sequence(seq);
+    for (test_case& c : cases) {
+        const auto& q = c.inputs[0];
+        bool finite = true, zero = true;
+        for (double x : q) finite = finite && std::isfinite(x), zero = zero && x == 0;
+        if (!finite || zero) continue;
+        // Exact: sums of two doubles in 201 bits (exponents within 150 of each
+        // other are exact; beyond, the sum cannot vanish).
+        if (r::at_gimbal_lock(s, r::quat<mp>{mp(q[0]), mp(q[1]), mp(q[2]), mp(q[3])}) &&
+            std::find(c.flags.begin(), c.flags.end(), "GimbalLock") == c.flags.end())
+            c.flags.push_back("GimbalLock");
+    }
+}
+
+bool build_parameter_cases(builder& b, const operation_info& op, long n) {
+    const std::string seq = euler_sequence_of(op.name);
+    if (!seq.empty()) {
+        const r::euler_sequence s = r::parse_euler_sequence(seq);
+        if (op.name.rfind("from_", 0) == 0) from_euler_cases(b, s, n);
+        else to_euler_cases(b, s, n);
+        return true;
+    }
+    if (op.family != "rodrigues") return false;
+    rodrigues_cases(b, op.name, n);
+    return true;
+}
+
+}  // namespace quatref::vec::cases_detail
