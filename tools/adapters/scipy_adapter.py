@@ -68,6 +68,28 @@ def angle_between(a, b):
     return [(Rotation.from_quat(a).inv() * Rotation.from_quat(b)).magnitude()]
 
 
+# Euler angles: scipy's as_euler/from_euler take the sequence as three letters,
+# uppercase for intrinsic and lowercase for extrinsic rotations (its documentation:
+# "{'X', 'Y', 'Z'} for intrinsic rotations, or {'x', 'y', 'z'} for extrinsic"),
+# angles in the order of the letters, radians: all 24 of quatref's sequences
+# (CONVENTIONS.md section 13) with the angles as given. Documented ranges: first
+# and third angle in [-pi, pi], second in [-pi/2, pi/2] (Tait-Bryan) or [0, pi];
+# at gimbal lock "the third angle is set to zero" (with a UserWarning, ignored).
+def _seq(name):
+    sense, axes = name.split("_")
+    return axes.upper() if sense == "intrinsic" else axes
+def _to_euler(seq):
+    return lambda q: Rotation.from_quat(q).as_euler(seq)
+def _from_euler(seq):
+    return lambda a: Rotation.from_euler(seq, a).as_quat()
+# Modified Rodrigues parameters (scipy >= 1.6): as_mrp "magnitude tan(theta / 4)",
+# |p| <= 1 (the shorter rotation); from_mrp any p. scipy 1.10 has no Gibbs vector
+# (to/from_rodrigues: unsupported), no shadow set and no rates.
+def to_mrp(q):
+    return Rotation.from_quat(q).as_mrp()
+def from_mrp(p):
+    return Rotation.from_mrp(p).as_quat()
+
 # ---- the protocol ----------------------------------------------------------------
 
 OPERATIONS = {  # name: (function, input kinds 'q' quaternion, 'v' vector, 'm' matrix, 's' scalar)
@@ -75,7 +97,13 @@ OPERATIONS = {  # name: (function, input kinds 'q' quaternion, 'v' vector, 'm' m
     "rotate": (rotate, "qv"), "to_matrix": (to_matrix, "q"), "from_matrix": (from_matrix, "m"),
     "from_rotation_vector": (from_rotation_vector, "v"), "to_rotation_vector": (to_rotation_vector, "q"),
     "slerp": (slerp, "qqs"), "angle_between": (angle_between, "qq"),
+    "to_mrp": (to_mrp, "q"), "from_mrp": (from_mrp, "v"),
 }
+for _sense in ("intrinsic", "extrinsic"):
+    for _axes in ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"):
+        _name = _sense + "_" + _axes
+        OPERATIONS["to_euler_" + _name] = (_to_euler(_seq(_name)), "q")
+        OPERATIONS["from_euler_" + _name] = (_from_euler(_seq(_name)), "v")
 SIZES = {"q": 4, "v": 3, "m": 9, "s": 1}
 
 

@@ -43,6 +43,20 @@
 //                           |a.b|/(|a||b|) >= 1 - SIMD_EPSILON)
 //   angle_between           a.angleShortestPath(b) (a.angle(b) is the HALF angle, per its
 //                           documentation, and is not used)
+//   Euler angles, each sequence the one the library's documentation names (the
+//   audit's fingerprint probes what each function really computes):
+//   to_euler_intrinsic_zyx  btMatrix3x3(q).getEulerZYX(yaw, pitch, roll) ("euler angles
+//                           around ZYX"; |R20| >= 1 taken as gimbal lock, yaw = 0 there)
+//   to_euler_extrinsic_xyz  btQuaternion::getEulerZYX(yawZ, pitchY, rollX), quaternion
+//                           direct: (rollX, pitchY, yawZ); |sarg| >= 0.99999 taken as lock
+//   to_euler_intrinsic_yxz  btMatrix3x3(q).getEulerYPR(yaw, pitch, roll), documented
+//                           "euler angles around YXZ, roundtrip with setEulerYPR", yaw about
+//                           Y, pitch about X, roll about Z (its formulas are ZYX's)
+//   from_euler_intrinsic_zyx btMatrix3x3::setEulerZYX(eulerX, eulerY, eulerZ) ("applied in
+//                           ZYX order"), then getRotation: angles (eulerZ, eulerY, eulerX)
+//   from_euler_extrinsic_xyz btQuaternion::setEulerZYX(yawZ, pitchY, rollX): (rollX, pitchY, yawZ)
+//   from_euler_intrinsic_yxz btQuaternion::setEuler(yaw, pitch, roll) (yaw about Y, pitch
+//                           about X, roll about Z)
 // Left out (Bullet has none): conjugate, exp, log, from_rotation_vector,
 // to_rotation_vector, error_quaternion, derivative, propagate. Bullet never
 // throws; its btAssert checks (zero axis, zero slerp magnitude) are compiled
@@ -50,6 +64,7 @@
 // the vectors call invalid get an answer, which the checker counts as
 // failures.
 #include "builtin_adapters.hpp"
+#include "library_subject.hpp"
 
 // What Bullet's LinearMath headers include, included first at global scope so
 // that only Bullet's own declarations land in the namespace below.
@@ -142,10 +157,36 @@ struct bullet_adapter {
     }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(bt::slerp(in(a), in(b), s_in(t))); }
     static double angle_between(const quat_d& a, const quat_d& b) { return out(in(a).angleShortestPath(in(b))); }
+
+    // Euler angles: see the header for which function is which sequence.
+    static bool supports_to_euler(const std::string& s) {
+        return s == "intrinsic_zyx" || s == "extrinsic_xyz" || s == "intrinsic_yxz";
+    }
+    static bool supports_from_euler(const std::string& s) { return supports_to_euler(s); }
+    static vec3_d to_euler(const std::string& seq, const quat_d& q) {
+        btScalar a, b, c;
+        if (seq == "intrinsic_zyx") bt::btMatrix3x3(in(q)).getEulerZYX(a, b, c);         // yaw, pitch, roll
+        else if (seq == "intrinsic_yxz") bt::btMatrix3x3(in(q)).getEulerYPR(a, b, c);    // as documented: Y, X, Z
+        else {
+            in(q).getEulerZYX(c, b, a);  // btQuaternion's: (yawZ, pitchY, rollX) = (c, b, a) of extrinsic xyz
+        }
+        return {out(a), out(b), out(c)};
+    }
+    static quat_d from_euler(const std::string& seq, const vec3_d& e) {
+        bt::btQuaternion q;
+        if (seq == "intrinsic_yxz") q.setEuler(s_in(e.x), s_in(e.y), s_in(e.z));
+        else if (seq == "extrinsic_xyz") q.setEulerZYX(s_in(e.z), s_in(e.y), s_in(e.x));
+        else {
+            bt::btMatrix3x3 m;
+            m.setEulerZYX(s_in(e.z), s_in(e.y), s_in(e.x));  // (eulerX, eulerY, eulerZ): R_z R_y R_x
+            m.getRotation(q);
+        }
+        return out(q);
+    }
 };
 
 }  // namespace
 
-std::unique_ptr<subject> QUATREF_BULLET_FACTORY() { return make_static_subject<bullet_adapter>(); }
+std::unique_ptr<subject> QUATREF_BULLET_FACTORY() { return make_library_subject<bullet_adapter>(); }
 
 }  // namespace quatref::vec

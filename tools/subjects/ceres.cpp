@@ -34,6 +34,7 @@
 // counts as failures. (Its only checks, DCHECK_NE on aliased output pointers,
 // cannot fire here.)
 #include "builtin_adapters.hpp"
+#include "library_subject.hpp"
 
 #include <ceres/rotation.h>
 #include <ceres/version.h>
@@ -84,10 +85,25 @@ struct ceres_adapter {
         ceres::QuaternionToAngleAxis(qq, aa);
         return {aa[0], aa[1], aa[2]};
     }
+    // EulerAnglesToRotationMatrix (rotation.h: "{pitch, roll, yaw} ... rotations
+    // around the {x, y, z} axes ... applied in that same order, so the total
+    // rotation R is Rz * Ry * Rx", in DEGREES): extrinsic xyz, then Ceres' own
+    // RotationMatrixToQuaternion. The adapter converts radians to degrees (one
+    // rounding per angle; Ceres multiplies back by pi/180): that is the layout
+    // translation a user of it does. Ceres 2.1 has no inverse function.
+    static bool supports_from_euler(const std::string& s) { return s == "extrinsic_xyz"; }
+    static quat_d from_euler(const std::string&, const vec3_d& e) {
+        constexpr double kDeg = 180 / 3.14159265358979323846;
+        const double euler[3] = {e.x * kDeg, e.y * kDeg, e.z * kDeg};
+        double R[9], q[4];
+        ceres::EulerAnglesToRotationMatrix(euler, ceres::RowMajorAdapter3x3(R));
+        ceres::RotationMatrixToQuaternion(ceres::RowMajorAdapter3x3(static_cast<const double*>(R)), q);
+        return {q[0], q[1], q[2], q[3]};
+    }
 };
 
 }  // namespace
 
-std::unique_ptr<subject> make_ceres_subject() { return make_static_subject<ceres_adapter>(); }
+std::unique_ptr<subject> make_ceres_subject() { return make_library_subject<ceres_adapter>(); }
 
 }  // namespace quatref::vec

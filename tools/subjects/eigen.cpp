@@ -21,10 +21,19 @@
 //   to_matrix, from_matrix  q.toRotationMatrix(), Quaterniond(Matrix3d)
 //   slerp                   a.slerp(t, b)
 //   angle_between           a.angularDistance(b)
+//   to_euler_intrinsic_ijk  q.toRotationMatrix().eulerAngles(i, j, k), the 12
+//                           intrinsic sequences (Geometry/EulerAngles.h: "mat ==
+//                           AngleAxis(ea[0], i) * AngleAxis(ea[1], j) * AngleAxis(ea[2], k)",
+//                           "ranges [0:pi]x[-pi:pi]x[-pi:pi]": not quatref's ranges)
+//   from_euler_intrinsic_ijk Quaterniond(AngleAxisd(a, e_i) * AngleAxisd(b, e_j) *
+//                           AngleAxisd(c, e_k)), the product eulerAngles documents
+//                           (the extrinsic sequences are the same products reversed:
+//                           not a function of Eigen's, left out)
 // Left out (Eigen has none): error_quaternion, derivative, propagate, exp,
 // log, from_rotation_vector, to_rotation_vector. Eigen never throws: inputs
 // the vectors call invalid get an answer, which the checker counts as failures.
 #include "builtin_adapters.hpp"
+#include "library_subject.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -84,10 +93,23 @@ struct eigen_adapter {
     static quat_d from_matrix(const mat3_d& m) { return out(Eigen::Quaterniond(in(m))); }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(in(a).slerp(t, in(b))); }
     static double angle_between(const quat_d& a, const quat_d& b) { return in(a).angularDistance(in(b)); }
+
+    static bool supports_to_euler(const std::string& seq) { return parse_euler_axes(seq).intrinsic; }
+    static bool supports_from_euler(const std::string& seq) { return parse_euler_axes(seq).intrinsic; }
+    static vec3_d to_euler(const std::string& seq, const quat_d& q) {
+        const euler_axes e = parse_euler_axes(seq);
+        return out(Eigen::Vector3d(in(q).toRotationMatrix().eulerAngles(e.i, e.j, e.k)));
+    }
+    static quat_d from_euler(const std::string& seq, const vec3_d& a) {
+        const euler_axes e = parse_euler_axes(seq);
+        const auto unit = [](int axis) { return Eigen::Vector3d(Eigen::Vector3d::Unit(axis)); };
+        return out(Eigen::Quaterniond(Eigen::AngleAxisd(a.x, unit(e.i)) * Eigen::AngleAxisd(a.y, unit(e.j)) *
+                                      Eigen::AngleAxisd(a.z, unit(e.k))));
+    }
 };
 
 }  // namespace
 
-std::unique_ptr<subject> make_eigen_subject() { return make_static_subject<eigen_adapter>(); }
+std::unique_ptr<subject> make_eigen_subject() { return make_library_subject<eigen_adapter>(); }
 
 }  // namespace quatref::vec

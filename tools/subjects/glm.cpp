@@ -20,11 +20,21 @@
 //   to_matrix, from_matrix  glm::mat3_cast, glm::quat_cast
 //   exp, log                glm::exp, glm::log
 //   slerp                   glm::slerp(a, b, t) (the shorter-path one)
+//   to_euler_extrinsic_xyz  glm::eulerAngles(q) = (pitch(q), yaw(q), roll(q)), the
+//                           angles about x, y, z (gtc/quaternion.inl: pitch =
+//                           atan2(2(yz + wx), w^2 - x^2 - y^2 + z^2), yaw =
+//                           asin(clamp(-2(xz - wy), -1, 1)), roll = atan2(2(xy + wz), ...)):
+//                           R = R_z(roll) R_y(yaw) R_x(pitch), i.e. extrinsic xyz;
+//                           glm documents no range and no sequence
+//   from_euler_extrinsic_xyz the constructor quat(vec3(pitch, yaw, roll))
+//                           (detail/type_quat.inl: q_z(roll) q_y(yaw) q_x(pitch), the
+//                           same sequence)
 // Left out (glm has none): error_quaternion, derivative, propagate,
 // from_rotation_vector, to_rotation_vector, angle_between. glm never throws:
 // inputs the vectors call invalid get an answer, which the checker counts as
 // failures.
 #include "builtin_adapters.hpp"
+#include "library_subject.hpp"
 
 #include <glm/ext/quaternion_common.hpp>
 #include <glm/ext/quaternion_double.hpp>
@@ -111,10 +121,15 @@ struct glm_adapter {
     static quat_d exp(const quat_d& a) { return out(glm::exp(in(a))); }
     static quat_d log(const quat_d& a) { return out(glm::log(in(a))); }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(glm::slerp(in(a), in(b), static_cast<S>(t))); }
+
+    static bool supports_to_euler(const std::string& seq) { return seq == "extrinsic_xyz"; }
+    static bool supports_from_euler(const std::string& seq) { return seq == "extrinsic_xyz"; }
+    static vec3_d to_euler(const std::string&, const quat_d& q) { return out(glm::eulerAngles(in(q))); }
+    static quat_d from_euler(const std::string&, const vec3_d& a) { return out(Q(in(a))); }
 };
 
 }  // namespace
 
-std::unique_ptr<subject> QUATREF_GLM_FACTORY() { return make_static_subject<glm_adapter>(); }
+std::unique_ptr<subject> QUATREF_GLM_FACTORY() { return make_library_subject<glm_adapter>(); }
 
 }  // namespace quatref::vec

@@ -30,6 +30,7 @@
 // derivative, propagate, slerp, angle_between. KDL never throws: inputs the
 // vectors call invalid get an answer, which the checker counts as failures.
 #include "builtin_adapters.hpp"
+#include "library_subject.hpp"
 
 #include <kdl/config.h>
 #include <kdl/frames.hpp>
@@ -74,10 +75,34 @@ struct kdl_adapter {
         return {out(axis), angle};
     }
     static vec3_d to_rotation_vector(const quat_d& q) { return out(in(q).GetRot()); }
+
+    // Euler angles (frames.hpp): RPY/GetRPY "first rotate around X with roll, then
+    // around the old Y with pitch, then around old Z with yaw" (extrinsic xyz;
+    // ranges [-pi, pi] x [-pi/2, pi/2] x [-pi, pi], "the solution where roll == 0"
+    // at pitch = +-pi/2); EulerZYX/GetEulerZYX "around Z, then the new Y, then the
+    // new X" (intrinsic zyx, inline calls of RPY/GetRPY with the angles reversed;
+    // "gamma == 0" at lock); EulerZYZ/GetEulerZYZ (intrinsic zyz, alpha, gamma in
+    // (-pi, pi], beta in [0, pi], "gamma is chosen to be zero" at lock).
+    static bool supports_to_euler(const std::string& s) {
+        return s == "extrinsic_xyz" || s == "intrinsic_zyx" || s == "intrinsic_zyz";
+    }
+    static bool supports_from_euler(const std::string& s) { return supports_to_euler(s); }
+    static vec3_d to_euler(const std::string& seq, const quat_d& q) {
+        double a, b, c;
+        if (seq == "extrinsic_xyz") in(q).GetRPY(a, b, c);
+        else if (seq == "intrinsic_zyx") in(q).GetEulerZYX(a, b, c);
+        else in(q).GetEulerZYZ(a, b, c);
+        return {a, b, c};
+    }
+    static quat_d from_euler(const std::string& seq, const vec3_d& e) {
+        if (seq == "extrinsic_xyz") return out(KDL::Rotation::RPY(e.x, e.y, e.z));
+        if (seq == "intrinsic_zyx") return out(KDL::Rotation::EulerZYX(e.x, e.y, e.z));
+        return out(KDL::Rotation::EulerZYZ(e.x, e.y, e.z));
+    }
 };
 
 }  // namespace
 
-std::unique_ptr<subject> make_kdl_subject() { return make_static_subject<kdl_adapter>(); }
+std::unique_ptr<subject> make_kdl_subject() { return make_library_subject<kdl_adapter>(); }
 
 }  // namespace quatref::vec

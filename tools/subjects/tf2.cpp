@@ -29,12 +29,25 @@
 //   slerp                   tf2::slerp(a, b, t) (shorter arc; returns a unchanged when the
 //                           angle is exactly 0)
 //   angle_between           a.angleShortestPath(b) (a.angle(b) is the half angle)
+//   Euler angles (Matrix3x3.h, Quaternion.h; the sequences below are what the code
+//   computes, derived from its formulas, and what the audit's fingerprint probes):
+//   to_euler_extrinsic_xyz  Matrix3x3(q).getRPY(roll, pitch, yaw) ("roll pitch and yaw
+//                           about fixed axes XYZ"): (roll, pitch, yaw)
+//   to_euler_intrinsic_zyx  Matrix3x3(q).getEulerYPR(yaw, pitch, roll) (documented
+//                           "euler angles around YXZ" with "yaw around Z, pitch around Y,
+//                           roll around X": the parameters and its round-trip partner
+//                           setEulerYPR say ZYX, which is what it computes; getRPY calls it)
+//   from_euler_extrinsic_xyz Quaternion::setRPY(roll, pitch, yaw) ("fixed axis RPY")
+//   from_euler_intrinsic_zyx Matrix3x3::setEulerYPR(yaw, pitch, roll), then getRotation
+//   from_euler_intrinsic_yxz Quaternion::setEuler(yaw, pitch, roll) (yaw about Y, pitch
+//                           about X, roll about Z: q_y(yaw) q_x(pitch) q_z(roll))
 // Left out (tf2 has none): conjugate, exp, log, from_rotation_vector,
 // to_rotation_vector, error_quaternion, derivative, propagate. tf2 never
 // throws; its tf2Assert checks are compiled out unless DEBUG or _DEBUG is
 // defined, so inputs the vectors call invalid get an answer, which the
 // checker counts as failures.
 #include "builtin_adapters.hpp"
+#include "library_subject.hpp"
 
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
@@ -92,10 +105,32 @@ struct tf2_adapter {
     }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(tf2::slerp(in(a), in(b), t)); }
     static double angle_between(const quat_d& a, const quat_d& b) { return in(a).angleShortestPath(in(b)); }
+
+    static bool supports_to_euler(const std::string& s) { return s == "extrinsic_xyz" || s == "intrinsic_zyx"; }
+    static bool supports_from_euler(const std::string& s) {
+        return s == "extrinsic_xyz" || s == "intrinsic_zyx" || s == "intrinsic_yxz";
+    }
+    static vec3_d to_euler(const std::string& seq, const quat_d& q) {
+        double a, b, c;
+        if (seq == "extrinsic_xyz") tf2::Matrix3x3(in(q)).getRPY(a, b, c);
+        else tf2::Matrix3x3(in(q)).getEulerYPR(a, b, c);
+        return {a, b, c};
+    }
+    static quat_d from_euler(const std::string& seq, const vec3_d& e) {
+        tf2::Quaternion q;
+        if (seq == "extrinsic_xyz") q.setRPY(e.x, e.y, e.z);
+        else if (seq == "intrinsic_yxz") q.setEuler(e.x, e.y, e.z);
+        else {
+            tf2::Matrix3x3 m;
+            m.setEulerYPR(e.x, e.y, e.z);
+            m.getRotation(q);
+        }
+        return out(q);
+    }
 };
 
 }  // namespace
 
-std::unique_ptr<subject> make_tf2_subject() { return make_static_subject<tf2_adapter>(); }
+std::unique_ptr<subject> make_tf2_subject() { return make_library_subject<tf2_adapter>(); }
 
 }  // namespace quatref::vec

@@ -63,4 +63,17 @@ const OPERATIONS = {  // name: [input sizes, function]
   angle_between: [[4, 4], (a, b) => [quat.getAngle(Q(a), Q(b))]],
 };
 
+// Euler angles, one way only: quat.fromEuler(out, x, y, z, order) takes the
+// angles about x, y and z in DEGREES and an "intrinsic order" of six ('xyz',
+// ..., default 'zyx'; quat.js's JSDoc). gl-matrix has no inverse. The adapter
+// places the sequence's angles by axis and converts radians to degrees (one
+// rounding each; gl-matrix multiplies by pi/360): layout only.
+for (const order of ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx"]) {
+  OPERATIONS["from_euler_intrinsic_" + order] = [[3], (a) => {
+    const deg = { x: 0, y: 0, z: 0 };
+    [...order].forEach((name, i) => { deg[name] = a[i] * (180 / Math.PI); });
+    return arr(quat.fromEuler(quat.create(), deg.x, deg.y, deg.z, order));
+  }];
+}
+
 await serve(`glmatrix-${ARRAY_TYPE} gl-matrix ${VERSION} (${ARRAY_TYPE === "array" ? "Array" : "Float32Array"} storage, node ${process.versions.node})`, OPERATIONS);

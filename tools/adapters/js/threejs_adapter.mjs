@@ -41,4 +41,28 @@ const OPERATIONS = {  // name: [input sizes, function]
   angle_between: [[4, 4], (a, b) => [Q(a).angleTo(Q(b))]],
 };
 
+// Euler angles: THREE.Euler(x, y, z, order) holds the angle about each axis and
+// an order of six ('XYZ', ...); Matrix4.makeRotationFromEuler builds R_x R_y R_z
+// for 'XYZ' (three's docs: rotations "about its X axis, then its Y axis and
+// finally its Z axis", local axes): intrinsic. setFromQuaternion goes through
+// the matrix (setFromRotationMatrix: asin(clamp(m13)), lock taken when
+// |m13| >= 0.9999999, then the third angle is 0); Quaternion.setFromEuler is
+// quaternion direct. Angles on the wire are in the sequence's order; three's
+// are by axis, so the adapter places them (layout only).
+const AXES = ["x", "y", "z"];
+for (const order of ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"]) {
+  const ax = [...order.toLowerCase()];
+  const seq = "intrinsic_" + order.toLowerCase();
+  OPERATIONS["to_euler_" + seq] = [[4], (q) => {
+    const e = new THREE.Euler().setFromQuaternion(Q(q), order);
+    return ax.map((a) => e[a]);
+  }];
+  OPERATIONS["from_euler_" + seq] = [[3], (a) => {
+    const byAxis = {};
+    ax.forEach((name, i) => { byAxis[name] = a[i]; });
+    const e = new THREE.Euler(...AXES.map((n) => byAxis[n]), order);
+    return q4(new THREE.Quaternion().setFromEuler(e));
+  }];
+}
+
 await serve(`threejs three.js r${THREE.REVISION} (node ${process.versions.node})`, OPERATIONS);
