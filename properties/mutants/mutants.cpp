@@ -87,6 +87,16 @@ std::vector<mutant> build() {
                                          "a small-angle limit with a far too large threshold"),
         entry<angle_between_unfolded>("angle_between uses d.w, not |d.w|: q and -q are 2 pi - angle apart",
                                       "double cover not folded (section 3.4)"),
+        // Issue 8: Euler angles, Rodrigues and modified Rodrigues parameters.
+        entry<to_euler_asin_middle_angle>("to_euler takes the Tait-Bryan middle angle from asin of the clamped matrix "
+                                          "entry: half the digits lost near gimbal lock",
+                                          "the textbook b = asin(R_13) (every library that clamps)"),
+        entry<to_euler_extrinsic_as_intrinsic>("to_euler reads an extrinsic sequence as the intrinsic one of the same "
+                                               "letters", "R_x R_y R_z confused with R_z R_y R_x"),
+        entry<rodrigues_rate_passive_sign>("rodrigues_rate uses 1/2 (I - [g x] + g g^T) w: the passive formula with "
+                                           "active quaternions", "Schaub-Junkins' eq. 3.134 copied across conventions"),
+        entry<to_mrp_no_shadow_switch>("to_mrp returns v / (|q| + q0) for q0 < 0 too: |p| > 1, no switch to the "
+                                       "shadow set", "the MRP definition without its canonical sign"),
     };
     std::set<std::string> names;
     for (const auto& m : v)

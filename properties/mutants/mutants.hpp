@@ -374,5 +374,55 @@ struct angle_between_unfolded : base {
     }
 };
 
+// ---- issue 8: Euler angles and the Rodrigues-type parameters ----------------
+/// The middle angle from asin of the matrix entry (clamped to [-1, 1] so that
+/// asin(1.0000001) is no NaN), the others from fast: the textbook way, which
+/// loses half the digits of b near gimbal lock.
+struct to_euler_asin_middle_angle : base {
+    static constexpr const char* name = "to_euler-asin-middle-angle";
+    static vec3_d to_euler(const std::string& seq, const quat_d& q) {
+        vec3_d e = base::to_euler(seq, q);
+        const f::euler_sequence s = f::euler_sequence_from_name(seq);
+        const f::euler_sequence in = s.extrinsic ? f::euler_sequence{s.k, s.j, s.i, false} : s;
+        if (in.i == in.k) return e;  // proper Euler: b from acos would be the same bug; Tait-Bryan shows it
+        const double c[4] = {q.w, q.x, q.y, q.z};
+        const int l = 3 - in.i - in.j;
+        const double sg = (in.j - in.i + 3) % 3 == 1 ? 1 : -1;
+        const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+        const double sb = 2 * (c[0] * c[in.j + 1] + c[in.i + 1] * sg * c[l + 1]) / n2;
+        e.y = std::asin(std::fmin(1.0, std::fmax(-1.0, sb)));
+        return e;
+    }
+};
+/// An extrinsic sequence read as the intrinsic one of the same letters: the
+/// classic confusion of R_x R_y R_z with R_z R_y R_x.
+struct to_euler_extrinsic_as_intrinsic : base {
+    static constexpr const char* name = "to_euler-extrinsic-read-as-intrinsic";
+    static vec3_d to_euler(const std::string& seq, const quat_d& q) {
+        std::string s = seq;
+        if (s.rfind("extrinsic_", 0) == 0) s.replace(0, 9, "intrinsic");
+        return base::to_euler(s, q);
+    }
+};
+/// The passive (Schaub-Junkins) Gibbs rate used with active quaternions:
+/// 1/2 (I - [g x] + g g^T) w, the cross-product sign flipped.
+struct rodrigues_rate_passive_sign : base {
+    static constexpr const char* name = "rodrigues_rate-passive-cross-sign";
+    static vec3_d rodrigues_rate(const vec3_d& g, const vec3_d& w) {
+        const double d = g.x * w.x + g.y * w.y + g.z * w.z;
+        const vec3_d c = {g.y * w.z - g.z * w.y, g.z * w.x - g.x * w.z, g.x * w.y - g.y * w.x};
+        return {0.5 * (w.x - c.x + d * g.x), 0.5 * (w.y - c.y + d * g.y), 0.5 * (w.z - c.z + d * g.z)};
+    }
+};
+/// p = v / (|q| + q0) without the canonical sign: for q0 < 0 the result is
+/// the shadow set, |p| > 1 (the MRP switch forgotten).
+struct to_mrp_no_shadow_switch : base {
+    static constexpr const char* name = "to_mrp-no-shadow-switch";
+    static vec3_d to_mrp(const quat_d& q) {
+        const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+        return {q.x / (n + q.w), q.y / (n + q.w), q.z / (n + q.w)};
+    }
+};
+
 }  // namespace adapters
 }  // namespace quatref::prop::mutants

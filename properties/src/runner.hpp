@@ -5,6 +5,7 @@
 #include <quatref/properties/laws_algebra.hpp>
 #include <quatref/properties/laws_cover.hpp>
 #include <quatref/properties/laws_kinematics.hpp>
+#include <quatref/properties/laws_parameters.hpp>
 #include <quatref/properties/laws_rotation.hpp>
 #include <quatref/properties/suite.hpp>
 
@@ -36,7 +37,19 @@ std::vector<law<Ops>> all_laws() {
     laws::rotation<Ops>::add_to(v);
     laws::cover<Ops>::add_to(v);
     laws::kinematics<Ops>::add_to(v);
+    laws::parameters<Ops>::add_to(v);
     return v;
+}
+
+/// A law's need: a catalogue operation, or "prefix*" (at least one operation
+/// with that prefix: the Euler laws run on whichever sequences are offered).
+template <class Ops>
+bool offers(const Ops& ops, const std::string& need) {
+    if (need.empty() || need.back() != '*') return ops.has(need);
+    const std::string prefix = need.substr(0, need.size() - 1);
+    for (const auto& op : vec::operations())
+        if (op.name.rfind(prefix, 0) == 0 && ops.has(op.name)) return true;
+    return false;
 }
 
 template <class Ops>
@@ -52,7 +65,7 @@ std::vector<law_result> run_laws(const Ops& ops, const run_options& o) {
         r.seed = o.seed ^ fnv1a64(l.name);
         std::string missing;
         for (const auto& op : l.needs)
-            if (!ops.has(op)) missing += (missing.empty() ? "" : ", ") + op;
+            if (!offers(ops, op)) missing += (missing.empty() ? "" : ", ") + op;
         if (!missing.empty()) {
             r.st = law_result::status::skipped, r.message = "not available: " + missing;
             out.push_back(std::move(r));

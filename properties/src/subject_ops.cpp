@@ -47,20 +47,20 @@ bool subject_ops::has(const std::string& op) const {
     return has_[op] = r.st != vec::call_result::status::unsupported;
 }
 
-vec::values subject_ops::call(const char* op, const vec::values& in) const {
+vec::values subject_ops::call(const std::string& op, const vec::values& in) const {
     auto r = s_->call(op, in);
     using st = vec::call_result::status;
     if (r.st == st::ok) {
         const auto& info = vec::operation(op);
-        if (r.outputs.size() != info.outputs.size()) throw refused(std::string(op) + ": wrong number of outputs");
+        if (r.outputs.size() != info.outputs.size()) throw refused(op + ": wrong number of outputs");
         for (std::size_t i = 0; i < r.outputs.size(); ++i)
             if (r.outputs[i].size() != vec::size_of(info.outputs[i].second))
-                throw refused(std::string(op) + ": output of the wrong size");
+                throw refused(op + ": output of the wrong size");
         return r.outputs;
     }
-    if (r.st == st::error) throw refused(std::string(op) + " refused a valid input: " + r.message);
-    if (r.st == st::unsupported) throw refused(std::string(op) + " is not available");
-    throw refused(std::string(op) + " broke: " + r.message);
+    if (r.st == st::error) throw refused(op + " refused a valid input: " + r.message);
+    if (r.st == st::unsupported) throw refused(op + " is not available");
+    throw refused(op + " broke: " + r.message);
 }
 
 quat<double> subject_ops::add(const quat<double>& a, const quat<double>& b) const { return q_of(call("add", {flat(a), flat(b)})[0]); }
@@ -106,6 +106,26 @@ quat<double> subject_ops::slerp(const quat<double>& a, const quat<double>& b, do
 }
 double subject_ops::angle_between(const quat<double>& a, const quat<double>& b) const {
     return call("angle_between", {flat(a), flat(b)})[0].at(0);
+}
+quat<double> subject_ops::from_euler(const std::string& seq, const vec3<double>& a) const {
+    return q_of(call("from_euler_" + seq, {flat(a)})[0]);
+}
+vec3<double> subject_ops::to_euler(const std::string& seq, const quat<double>& q) const {
+    return v_of(call("to_euler_" + seq, {flat(q)})[0]);
+}
+vec3<double> subject_ops::to_rodrigues(const quat<double>& q) const { return v_of(call("to_rodrigues", {flat(q)})[0]); }
+quat<double> subject_ops::from_rodrigues(const vec3<double>& g) const { return q_of(call("from_rodrigues", {flat(g)})[0]); }
+vec3<double> subject_ops::compose_rodrigues(const vec3<double>& g2, const vec3<double>& g1) const {
+    return v_of(call("compose_rodrigues", {flat(g2), flat(g1)})[0]);
+}
+vec3<double> subject_ops::rodrigues_rate(const vec3<double>& g, const vec3<double>& w) const {
+    return v_of(call("rodrigues_rate", {flat(g), flat(w)})[0]);
+}
+vec3<double> subject_ops::to_mrp(const quat<double>& q) const { return v_of(call("to_mrp", {flat(q)})[0]); }
+quat<double> subject_ops::from_mrp(const vec3<double>& p) const { return q_of(call("from_mrp", {flat(p)})[0]); }
+vec3<double> subject_ops::mrp_shadow(const vec3<double>& p) const { return v_of(call("mrp_shadow", {flat(p)})[0]); }
+vec3<double> subject_ops::mrp_rate(const vec3<double>& p, const vec3<double>& w) const {
+    return v_of(call("mrp_rate", {flat(p), flat(w)})[0]);
 }
 
 }  // namespace quatref::prop

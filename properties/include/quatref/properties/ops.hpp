@@ -9,7 +9,7 @@
 //   vec::convention_spec convention() const;   // product, sense (storage is translated away)
 //   wide u() const;                            // unit roundoff of `real`
 //   wide underflow() const;                    // relative allowance for underflow (0 when none)
-//   bool has(const std::string& op) const;     // the operation is available
+//   bool has(const std::string& op) const;     // the operation is available (by catalogue name)
 //   ... every operation of the catalogue on ref::quat<real>, ref::vec3<real>, ref::mat3<real>
 //
 // subject_ops wraps any quatref::vec::subject (an in-process static adapter
@@ -89,9 +89,20 @@ public:
     vec3<double> to_rotation_vector(const quat<double>& q) const;
     quat<double> slerp(const quat<double>& a, const quat<double>& b, double t) const;
     double angle_between(const quat<double>& a, const quat<double>& b) const;
+    // CONVENTIONS.md sections 13-14; `sequence` names one of the 24 ("intrinsic_zyx").
+    quat<double> from_euler(const std::string& sequence, const vec3<double>& angles) const;
+    vec3<double> to_euler(const std::string& sequence, const quat<double>& q) const;
+    vec3<double> to_rodrigues(const quat<double>& q) const;
+    quat<double> from_rodrigues(const vec3<double>& g) const;
+    vec3<double> compose_rodrigues(const vec3<double>& g2, const vec3<double>& g1) const;
+    vec3<double> rodrigues_rate(const vec3<double>& g, const vec3<double>& w) const;
+    vec3<double> to_mrp(const quat<double>& q) const;
+    quat<double> from_mrp(const vec3<double>& p) const;
+    vec3<double> mrp_shadow(const vec3<double>& p) const;
+    vec3<double> mrp_rate(const vec3<double>& p, const vec3<double>& w) const;
 
 private:
-    vec::values call(const char* op, const vec::values& in) const;
+    vec::values call(const std::string& op, const vec::values& in) const;
     vec::subject* s_;
     vec::convention_spec conv_;
     mutable std::map<std::string, bool> has_;

@@ -67,6 +67,22 @@ public:
     vec3<T> to_rotation_vector(const quat<T>& q) const { return wrap([&] { return ref::to_rotation_vector(q); }); }
     quat<T> slerp(const quat<T>& a, const quat<T>& b, const T& t) const { return wrap([&] { return ref::slerp(a, b, t); }); }
     T angle_between(const quat<T>& a, const quat<T>& b) const { return wrap([&] { return ref::angle_between(a, b); }); }
+    quat<T> from_euler(const std::string& s, const vec3<T>& a) const {
+        return wrap([&] { return ref::from_euler(ref::parse_euler_sequence(s), a); });
+    }
+    vec3<T> to_euler(const std::string& s, const quat<T>& q) const {
+        return wrap([&] { return ref::to_euler(ref::parse_euler_sequence(s), q); });
+    }
+    vec3<T> to_rodrigues(const quat<T>& q) const { return wrap([&] { return ref::to_rodrigues(q); }); }
+    quat<T> from_rodrigues(const vec3<T>& g) const { return wrap([&] { return ref::from_rodrigues(g); }); }
+    vec3<T> compose_rodrigues(const vec3<T>& g2, const vec3<T>& g1) const {
+        return wrap([&] { return ref::compose_rodrigues(g2, g1); });
+    }
+    vec3<T> rodrigues_rate(const vec3<T>& g, const vec3<T>& w) const { return wrap([&] { return ref::rodrigues_rate(g, w); }); }
+    vec3<T> to_mrp(const quat<T>& q) const { return wrap([&] { return ref::to_mrp(q); }); }
+    quat<T> from_mrp(const vec3<T>& p) const { return wrap([&] { return ref::from_mrp(p); }); }
+    vec3<T> mrp_shadow(const vec3<T>& p) const { return wrap([&] { return ref::mrp_shadow(p); }); }
+    vec3<T> mrp_rate(const vec3<T>& p, const vec3<T>& w) const { return wrap([&] { return ref::mrp_rate(p, w); }); }
 
 private:
     bool shuster() const { return conv_.product == "shuster"; }
