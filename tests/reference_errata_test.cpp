@@ -1146,3 +1146,49 @@ TEST(DocumentCorrect, History16October1843WasAMonday) {
 }
 
 }  // namespace
+
+// ===========================================================================
+// Section 5 — "Eqns. (24) and (25) do not contain 0/0 type singularities,
+// which is common to all three-parameter attitude parameterizations" (ED6 for
+// the wording): checked on the three sets of CONVENTIONS.md sections 13-14.
+// ===========================================================================
+
+namespace quatref::ref {
+namespace {
+
+TEST(DocumentCorrect, Sec5ThreeParameterSetsAreSingularTheQuaternionKinematicsIsNot) {
+    using T = mpfr_real;
+    const T eps = std::numeric_limits<T>::epsilon();
+    // Euler angles: at b = pi/2 the angles are not a function of the rotation
+    // (a one-parameter family makes the same rotation), so their rates need
+    // 1/cos b: (a + t, b, c + t) is the rotation of (a, b, c) for intrinsic zyx
+    // at b = pi/2 (sigma = (a + s c)/2 with s = -1 is fixed when c moves with a).
+    const euler_sequence zyx = parse_euler_sequence("intrinsic_zyx");
+    ASSERT_EQ(zyx.parity(), -1);
+    const T h = pi<T>() / T(2), a = T(1) / T(3), c = T(-2) / T(7);
+    for (const T& t : {T(1), T(-3) / T(2), T(5)}) {
+        const quat<T> q1 = from_euler(zyx, vec3<T>{a, h, c}), q2 = from_euler(zyx, vec3<T>{a + t, h, c + t});
+        // 201-bit rounding of pi/2 only: the two differ by O(eps), not O(t).
+        EXPECT_LE(angle_between(q1, q2), T(64) * eps) << "t = " << t;
+        EXPECT_TRUE(at_gimbal_lock(zyx, quat<T>{T(1), T(0), T(1), T(0)}));
+    }
+    // Rodrigues parameters: none for a half turn; |g| = tan(psi/2) grows without bound.
+    EXPECT_THROW(to_rodrigues(quat<T>{T(0), T(0), T(1), T(0)}), invalid_input);
+    const T tiny = T(1) / pow(T(2), 100);
+    EXPECT_GT(length(to_rodrigues(quat<T>{tiny, T(0), T(1), T(0)})), pow(T(2), 99));
+    // Modified Rodrigues parameters: p = v/(1 + q0) is 0/0 at q0 = -1 (a full
+    // turn); the canonical sign (shadow switch) never evaluates it there.
+    EXPECT_EQ(to_mrp(quat<T>{T(-1), T(0), T(0), T(0)}), (vec3<T>{T(0), T(0), T(0)}));
+    // The quaternion kinematics (eqs. 24-25) is polynomial: finite and exact at
+    // the identity, both half-turn signs and -1, where the sets above break.
+    using Q = exact_rational;
+    const vec3<Q> w{Q(1), Q(-2), Q(3)};
+    for (const quat<Q>& q : {quat<Q>{Q(1), Q(0), Q(0), Q(0)}, quat<Q>{Q(-1), Q(0), Q(0), Q(0)},
+                             quat<Q>{Q(0), Q(1), Q(0), Q(0)}, quat<Q>{Q(0), Q(0), Q(-1), Q(0)}}) {
+        EXPECT_EQ(derivative_eq24(q, w), derivative_eq25(q, w));
+        EXPECT_EQ(derivative_eq25(q, w), scale(Q(1) / Q(2), hamilton(q, quat<Q>::pure(w))));
+    }
+}
+
+}  // namespace
+}  // namespace quatref::ref
