@@ -104,7 +104,7 @@ if(TF2_LINEARMATH_INCLUDE_DIR AND ROS_MACROS_INCLUDE_DIR)
 endif()
 
 # The audit of third-party libraries (tools/audit/README.md).
-add_library(quatref_audit STATIC audit/fingerprint.cpp audit/audit.cpp audit/shrink.cpp)
+add_library(quatref_audit STATIC audit/fingerprint.cpp audit/fingerprint_euler.cpp audit/euler_judge.cpp audit/audit.cpp audit/shrink.cpp)
 target_include_directories(quatref_audit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/audit)
 target_link_libraries(quatref_audit PUBLIC quatref::vectors quatref::subjects quatref::properties PRIVATE quatref_warnings)
 

@@ -1,6 +1,9 @@
 // The audit of one library (audit.hpp).
 #include "audit.hpp"
+#include "euler_judge.hpp"
 #include "shrink.hpp"
+
+#include <budgets.hpp>
 
 #include <catalogue.hpp>
 #include <cases.hpp>
@@ -404,6 +407,24 @@ private:
             if (w == worst_sample_.end() || !(t.error <= w->second.error)) worst_sample_[t.op->name] = x;
         }
         if (!t.passed && o_.shrink && failing_kept_[t.op->name]++ < 200) failing_inputs_[t.id] = *t.inputs;
+        if (t.measured && t.op->name.rfind("to_euler_", 0) == 0) observe_euler(t);
+    }
+    /// to_euler: the rotation term on its own, and why each failure failed
+    /// (euler_judge.hpp), so that a range convention is not counted as inaccuracy.
+    void observe_euler(const vec::test_observation& t) {
+        const std::string seq = vec::euler_sequence_of(t.op->name);
+        const bool single = convention().single();
+        const auto& q = (*t.inputs)[0];
+        const auto& angles = t.answer->outputs[0];
+        double& w = worst_rotation_[t.op->name];
+        const double rot = euler_rotation_error(seq, q, angles, single);
+        if (!(rot <= w)) w = std::isnan(rot) ? INFINITY : rot;
+        if (t.passed) return;
+        const euler_function* fn = nullptr;
+        for (const auto& f : opened_.fp.euler)
+            if (f.operation == t.op->name) fn = &f;
+        const euler_failure k = judge_euler_failure(seq, q, angles, vec::budget_for(*t.op).budget, single, fn);
+        euler_classes_[t.op->name][name_of(k)]++;
     }
 
     library lib_;
@@ -417,6 +438,8 @@ private:
     quatref::ref::splitmix64 pick_{1};
     std::map<std::string, vec::values> failing_inputs_;  // test id -> canonical inputs, for shrinking
     std::map<std::string, long> failing_kept_;
+    std::map<std::string, double> worst_rotation_;                      // to_euler: the rotation term, in u
+    std::map<std::string, std::map<std::string, long>> euler_classes_;  // to_euler: failures by euler_failure
 };
 
 json library_run::finish() {
@@ -433,8 +456,26 @@ json library_run::finish() {
     j["declared"] = convention_json(lib.declared);
     json traits = json::array();
     for (const auto& t : fp.traits) traits.push_back({{"trait", t.name}, {"value", t.value}, {"evidence", t.evidence}});
+    json euler = json::array();
+    for (const auto& e : fp.euler) {
+        json ej = {{"operation", e.operation}, {"sequence", e.sequence}, {"consistent", e.consistent}, {"evidence", e.evidence}};
+        if (e.operation.rfind("to_", 0) == 0) {
+            json rs = json::array(), seen = json::array();
+            for (int k = 0; k < 3; ++k) {
+                rs.push_back({e.ranges[k].first, e.ranges[k].second});
+                seen.push_back({e.observed[k].first, e.observed[k].second});
+            }
+            ej["ranges"] = rs;
+            ej["observed"] = seen;
+            ej["canonical_ranges"] = e.canonical_ranges;
+            ej["range_text"] = e.range_text;
+            ej["lock_rule"] = e.lock_rule;
+            ej["gimbal_lock"] = e.gimbal_lock;
+        }
+        euler.push_back(ej);
+    }
     j["fingerprint"] = {{"traits", traits}, {"convention", convention_json(fp.convention)}, {"consistent", fp.consistent},
-                        {"problems", fp.problems}};
+                        {"problems", fp.problems}, {"euler", euler}};
 
     for (const auto& entry : worst_sample_) {  // the worst is always drawn
         const sample& w = entry.second;  // (not a structured binding: clang 14 cannot capture one)
@@ -479,6 +520,14 @@ json library_run::finish() {
             sj.push_back({{"angle", x.angle}, {"pi_minus_angle", x.pi_minus}, {"error", error_value(x.error)}, {"id", x.id}});
         oj["samples"] = sj;
         oj["histogram"] = histogram(all->errors);
+        if (op.name.rfind("to_euler_", 0) == 0) {
+            const auto w = worst_rotation_.find(op.name);
+            oj["worst_rotation"] = w == worst_rotation_.end() ? json(nullptr) : error_value(w->second);
+            json fc = json::object();
+            for (const euler_failure k : {euler_failure::non_finite, euler_failure::rotation, euler_failure::range_convention, euler_failure::angles})
+                fc[name_of(k)] = euler_classes_[op.name][name_of(k)];
+            oj["failure_classes"] = fc;
+        }
         if (o.shrink) oj["shrunk"] = shrink_operation(s, op.name, rep, failing_inputs_, o);
         ops.push_back(oj);
     }
@@ -602,6 +651,12 @@ json summary_rows(const json& libraries) {
             json r = {{"library", lib["name"]}, {"operation", op["operation"]}, {"unit", op["unit"]},
                       {"budget", op["budget"]}, {"worst", op["worst"]}, {"within_budget", op["failed"] == 0},
                       {"failed", op["failed"]}, {"run", op["run"]}, {"bound", "observed"}};
+            // to_euler: failures that are only the library's range convention
+            // (euler_judge.hpp), and the worst rotation error the angles make.
+            if (op.contains("failure_classes")) {
+                r["failed_convention"] = op["failure_classes"]["range_convention"];
+                r["worst_rotation"] = op["worst_rotation"];
+            }
             const auto it = proven.find(op["operation"].get<std::string>());
             if (lib["name"] == "fast" && it != proven.end()) {
                 r["observed_worst"] = op["worst"];

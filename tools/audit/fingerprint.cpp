@@ -302,6 +302,11 @@ fingerprint probe(vec::subject& s, vec::subject* raw, const vec::convention_spec
         }
         f.traits.push_back({"non_unit", v.empty() ? "n/a" : v, e.empty() ? "no rotate, to_matrix or from_axis_angle" : e});
     }
+
+    // Euler angles: each function's real sequence, ranges and gimbal-lock rule.
+    std::vector<std::string> euler_problems;
+    f.euler = probe_euler(s, euler_problems);
+    for (const auto& p : euler_problems) problem(p);
     return f;
 }
 

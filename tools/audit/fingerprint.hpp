@@ -6,6 +6,7 @@
 #include <subject.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace quatref::audit {
@@ -16,6 +17,20 @@ struct trait {
     std::string evidence;  ///< the question and the answer, in words and numbers
 };
 
+/// One Euler-angle operation of a library, probed (fingerprint_euler.cpp).
+struct euler_function {
+    std::string operation;   ///< "to_euler_intrinsic_zyx", "from_euler_extrinsic_xyz"
+    std::string sequence;    ///< the sequence(s) it really computes, "none of the 24"
+    bool consistent = true;  ///< the named sequence is among them
+    std::string evidence;
+    // to_euler only:
+    std::pair<double, double> observed[3] = {}, ranges[3] = {};  ///< seen min/max; the usual interval holding it
+    bool canonical_ranges = true;  ///< ranges within quatref's (CONVENTIONS.md section 13)
+    std::string range_text;
+    std::string lock_rule;         ///< "third angle 0", "first angle 0", "turn split ...", "WRONG rotation ...", "NaN or inf"
+    std::string gimbal_lock;       ///< every lock probe and its answer
+};
+
 struct fingerprint {
     std::vector<trait> traits;
     /// What the audit checks the library against: the probed product, sense
@@ -24,7 +39,12 @@ struct fingerprint {
     vec::convention_spec convention;
     bool consistent = true;
     std::vector<std::string> problems;  ///< when not consistent: why, one line each
+    std::vector<euler_function> euler;   ///< the Euler operations the library answers
 };
+
+/// The Euler probes alone (called by probe()); a function computing another
+/// sequence than the one it is mapped to appends to `problems`.
+std::vector<euler_function> probe_euler(vec::subject& s, std::vector<std::string>& problems);
 
 /// Probes a subject. `canonical` answers in the canonical order (w, x, y, z)
 /// under its declared storage; `raw`, when not null, is the same library with

@@ -62,6 +62,7 @@ void summary(std::string& o, const json& report) {
       o += std::string("<td class=\"") + (c.within == 1 ? "within" : c.within == 0 ? "over" : "unknown") + "\">" +
            dash(html_escape(c.worst)) + " " + budget_mark(c.within);
       if (!c.bound.empty()) o += " (" + html_escape(c.bound) + ")";
+      if (!c.convention_note.empty()) o += " " + html_escape(c.convention_note);
       o += "</td>";
     }
     o += "</tr>\n";
@@ -86,6 +87,16 @@ void fingerprint(std::string& o, const json& lib) {
     o += "</table>\n";
   }
   if (field(fp, "convention").is_object()) o += "<p>Convention: " + convention(field(fp, "convention")) + ".</p>\n";
+  const json& euler = items(field(fp, "euler"));
+  if (!euler.empty()) {
+    o += "<p>Euler angles (each function's probed sequence; for to_euler, the ranges seen on 1000 random rotations "
+         "and the rule at gimbal lock):</p>\n<table class=\"traits\">\n<tr><th>operation</th><th>computes</th>"
+         "<th>ranges</th><th>gimbal lock</th></tr>\n";
+    for (const json& e : euler)
+      o += "<tr><td>" + code(text(field(e, "operation"))) + "</td><td>" + code(text(field(e, "sequence"))) + "</td><td>" +
+           dash(esc(field(e, "range_text"))) + "</td><td>" + dash(esc(field(e, "gimbal_lock"))) + "</td></tr>\n";
+    o += "</table>\n";
+  }
   const json& consistent = field(fp, "consistent");
   const json& problems = items(field(fp, "problems"));
   if (consistent.is_boolean() && consistent.get<bool>() && problems.empty())

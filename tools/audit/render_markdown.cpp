@@ -46,6 +46,7 @@ void summary(std::string& o, const json& report) {
       o += ' ';
       o += dash(md_text(c.worst)) + " " + budget_mark(c.within);
       if (!c.bound.empty()) o += " (" + md_text(c.bound) + ")";
+      if (!c.convention_note.empty()) o += " " + md_text(c.convention_note);
       o += " |";
     }
     o += "\n";
@@ -69,6 +70,15 @@ void fingerprint(std::string& o, const json& lib) {
     o += "Convention: product " + dash(md_code(text(field(conv, "product")))) + ", sense " +
          dash(md_code(text(field(conv, "sense")))) + ", storage " + dash(md_code(text(field(conv, "storage")))) +
          ".\n\n";
+  }
+  const json& euler = items(field(fp, "euler"));
+  if (!euler.empty()) {
+    o += "Euler angles (each function's probed sequence; for to_euler, the ranges seen on 1000 random rotations and "
+         "the rule at gimbal lock):\n\n| operation | computes | ranges | gimbal lock |\n|---|---|---|---|\n";
+    for (const json& e : euler)
+      o += "| " + md_code(text(field(e, "operation"))) + " | " + dash(md_code(text(field(e, "sequence")))) + " | " +
+           dash(md_text(text(field(e, "range_text")))) + " | " + dash(md_text(text(field(e, "gimbal_lock")))) + " |\n";
+    o += "\n";
   }
   const json& consistent = field(fp, "consistent");
   const json& problems = items(field(fp, "problems"));
@@ -109,6 +119,18 @@ void operations(std::string& o, const json& lib) {
       shrunk += "- " + md_code(text(field(op, "operation"))) + " " + md_text(text(field(sh, "failure"))) + ": input " +
                 md_code(text(field(sh, "input"))) + " (shrunk from test " + md_code(text(field(sh, "from"))) + ")\n";
   if (!shrunk.empty()) o += "#### Minimal failing inputs\n\n" + shrunk + "\n";
+  // to_euler failures by cause (tools/audit/euler_judge.hpp).
+  std::string causes;
+  for (const json& op : ops) {
+    const json& fc = field(op, "failure_classes");
+    if (!fc.is_object() || text(field(op, "failed")) == "0") continue;
+    causes += "| " + md_code(text(field(op, "operation"))) + " |";
+    for (const char* k : {"rotation", "non_finite", "angles", "range_convention"}) causes += cell(dash(text(field(fc, k))));
+    causes += cell(dash(md_text(format_error(field(op, "worst_rotation"), field(op, "unit"))))) + "\n";
+  }
+  if (!causes.empty())
+    o += "#### Euler-angle failures by cause\n\n| operation | rotation over budget | NaN/inf | angles | range convention | "
+         "worst rotation |\n|---|---|---|---|---|---|\n" + causes + "\n";
 }
 
 void properties(std::string& o, const json& lib) {

@@ -165,6 +165,18 @@ summary_table build_summary(const json& report) {
     const json& w = field(row, "within_budget");
     c.within = w.is_boolean() ? (w.get<bool>() ? 1 : 0) : -1;
     c.bound = text(field(row, "bound"));
+    const json& fc = field(row, "failed_convention");
+    const json& failed = field(row, "failed");
+    if (fc.is_number_integer() && fc.get<long>() > 0 && failed.is_number_integer()) {
+      const long n = fc.get<long>(), f = failed.get<long>();
+      if (n == f) {
+        c.worst = format_error(field(row, "worst_rotation"), field(row, "unit")) + " rotation";
+        c.within = 1;
+        c.convention_note = "⇄ its " + std::to_string(n) + " failures are its range convention";
+      } else {
+        c.convention_note = "⇄ " + std::to_string(n) + " of " + std::to_string(f) + " failures are its range convention";
+      }
+    }
   }
   return t;
 }

@@ -59,6 +59,10 @@ struct summary_cell {
   std::string worst;        // "3.18 u" or "" when no test answered
   int within = -1;          // 1 within budget, 0 over, -1 unknown
   std::string bound;        // "observed" / "proven" / ""
+  // to_euler with failures that are only the library's range convention
+  // (failed_convention > 0): "⇄ ..." saying how many; when every failure is one,
+  // worst is the rotation error and within is 1 (euler_judge.hpp).
+  std::string convention_note;
 };
 struct summary_table {
   std::vector<std::string> libraries, operations;
