@@ -23,6 +23,7 @@
 // arguments near pi/4, pi/2: 64 U bounds those — still 10^13 (float: 10^5)
 // times smaller than any layout mistake.
 #include "builtin_adapters.hpp"
+#include "library_subject.hpp"
 
 #include <gtest/gtest.h>
 
@@ -168,6 +169,41 @@ TEST_P(Adapter, SlerpHalfwayAndAngleBetween) {
     expect("angle_between", {{kS, kS, 0, 0}, {kS, 0, kS, 0}}, {{2 * std::acos(0.5)}}, tol);
 }
 
+// Euler angles: for every sequence an adapter answers, from_euler of a generic
+// triple is the reference's rotation, and the angles to_euler returns make the
+// rotation they were asked for (whatever their ranges). A function the audit's
+// fingerprint shows to compute another sequence than its documentation names
+// is the one exception, listed with its finding.
+TEST_P(Adapter, EulerAnglesOfAGenericRotation) {
+    auto ref = make_builtin_subject("reference-double");
+    const double tol = 64 * unit();
+    const std::vector<double> angles{0.3, 0.5, 0.7};
+    int answered = 0;
+    for (const auto& op : operations()) {
+        const std::string seq = euler_sequence_of(op.name);
+        if (seq.empty()) continue;
+        if (GetParam().rfind("bullet", 0) == 0 && op.name == "to_euler_intrinsic_yxz") continue;  // bullet-geteuleryp-documented-yxz-computes-zyx
+        const values q = ref->call("from_euler_" + seq, {angles}).outputs;
+        if (op.name.rfind("from_", 0) == 0) {
+            if (s_->call(op.name, {angles}).st == status::unsupported) continue;
+            ++answered;
+            expect(op.name, {angles}, q, tol, true);
+        } else {
+            const call_result r = s_->call(op.name, q);
+            if (r.st == status::unsupported) continue;
+            ++answered;
+            ASSERT_EQ(r.st, status::ok) << op.name;
+            const values back = ref->call("from_euler_" + seq, r.outputs).outputs;
+            double d = 0;
+            for (int k = 0; k < 4; ++k) d += back[0][k] * q[0][k];
+            EXPECT_NEAR(std::fabs(d), 1, tol) << GetParam() << " " << op.name;
+        }
+    }
+    if (GetParam() == "reference-double") {
+        EXPECT_EQ(answered, 48);
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Subjects, Adapter, ::testing::ValuesIn(adapter_subjects()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                              std::string n = info.param;
@@ -175,5 +211,53 @@ INSTANTIATE_TEST_SUITE_P(Subjects, Adapter, ::testing::ValuesIn(adapter_subjects
                                  if (c == '-') c = '_';
                              return n;
                          });
+
+// library_subject.hpp: a sequence the adapter's predicate rejects is answered
+// unsupported and the adapter's function is never called; without a
+// predicate every sequence is passed on.
+struct partial_euler {
+    static constexpr const char* name = "partial";
+    static std::string version() { return "1"; }
+    static convention_spec convention() { return {}; }
+    static inline int calls = 0;
+    static bool supports_to_euler(const std::string& seq) { return seq == "intrinsic_zyx"; }
+    static vec3_d to_euler(const std::string&, const quat_d&) { return ++calls, vec3_d{1, 2, 3}; }
+    static quat_d from_euler(const std::string&, const vec3_d&) { return ++calls, quat_d{1, 0, 0, 0}; }
+};
+
+TEST(LibrarySubject, SequencesThePredicateRejectsAreUnsupported) {
+    auto s = make_library_subject<partial_euler>();
+    partial_euler::calls = 0;
+    EXPECT_EQ(s->call("to_euler_intrinsic_xyz", {{1, 0, 0, 0}}).st, status::unsupported);
+    EXPECT_EQ(s->call("to_euler_extrinsic_zyx", {{1, 0, 0, 0}}).st, status::unsupported);
+    EXPECT_EQ(partial_euler::calls, 0);
+    const call_result r = s->call("to_euler_intrinsic_zyx", {{1, 0, 0, 0}});
+    ASSERT_EQ(r.st, status::ok);
+    EXPECT_EQ(r.outputs[0], (std::vector<double>{1, 2, 3}));
+    EXPECT_EQ(s->call("from_euler_extrinsic_xyx", {{0, 0, 0}}).st, status::ok);  // no from predicate: all 24
+    EXPECT_EQ(partial_euler::calls, 2);
+    EXPECT_EQ(s->call("product", {{1, 0, 0, 0}, {1, 0, 0, 0}}).st, status::unsupported);  // not in the adapter at all
+}
+
+TEST(LibrarySubject, SequenceNamesTakenApart) {
+    const euler_axes e = parse_euler_axes("extrinsic_zyx");
+    EXPECT_FALSE(e.intrinsic);
+    EXPECT_EQ(e.i, 2);
+    EXPECT_EQ(e.j, 1);
+    EXPECT_EQ(e.k, 0);
+    EXPECT_TRUE(parse_euler_axes("intrinsic_xyx").intrinsic);
+}
+
+#ifdef QUATREF_SUBJECT_EIGEN
+TEST(LibrarySubject, EigenHasTheTwelveIntrinsicSequencesOnly) {
+    auto s = make_builtin_subject("eigen");
+    int intrinsic = 0, extrinsic = 0;
+    for (const auto& op : operations())
+        if (op.name.rfind("to_euler_", 0) == 0 && s->call(op.name, {{1, 0, 0, 0}}).st != status::unsupported)
+            (op.name.find("intrinsic") != std::string::npos ? intrinsic : extrinsic)++;
+    EXPECT_EQ(intrinsic, 12);
+    EXPECT_EQ(extrinsic, 0);
+}
+#endif
 
 }  // namespace

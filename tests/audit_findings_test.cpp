@@ -3,12 +3,15 @@
 // a finding that stops reproducing (a library fixed upstream, or a wrong
 // claim) fails here with the library's answer and the certified one.
 #include <audit.hpp>
+#include <euler_judge.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -82,6 +85,54 @@ TEST(Findings, AMalformedFindingsFileIsAClearError) {
     ASSERT_EQ(checks.size(), 1u);
     EXPECT_FALSE(checks[0].confirmed);
     EXPECT_EQ(checks[0].observed, "0x1p+600");
+}
+
+// euler_judge.hpp: why a to_euler answer failed. The rotation q_x(0.3) q_y(0.5)
+// q_z(0.7) (intrinsic xyz) has the canonical angles (0.3, 0.5, 0.7) and also
+// (0.3 + pi, pi - 0.5, 0.7 + pi), the triple a library with Eigen's ranges
+// ([0, pi] x [-pi, pi] x [-pi, pi]) would give for a first angle of 0.3 - pi.
+TEST(EulerJudge, ASameRotationInTheLibrarysRangesIsItsRangeConvention) {
+    using namespace quatref::audit;
+    constexpr double pi = 3.14159265358979323846;
+    const double c3 = std::cos(0.15), s3 = std::sin(0.15), c5 = std::cos(0.25), s5 = std::sin(0.25), c7 = std::cos(0.35),
+                 s7 = std::sin(0.35);
+    // q_x q_y = (c3 c5, s3 c5, c3 s5, s3 s5); times q_z:
+    const std::vector<double> q = {c3 * c5 * c7 - s3 * s5 * s7, s3 * c5 * c7 + c3 * s5 * s7, c3 * s5 * c7 - s3 * c5 * s7,
+                                   c3 * c5 * s7 + s3 * s5 * c7};
+    const std::vector<double> canonical = {0.3, 0.5, 0.7}, shifted = {0.3 - pi, pi - 0.5, 0.7 - pi};
+    EXPECT_LT(euler_rotation_error("intrinsic_xyz", q, canonical, false), 8);
+    EXPECT_LT(euler_rotation_error("intrinsic_xyz", q, shifted, false), 16);
+    euler_function eigen_like;
+    eigen_like.operation = "to_euler_intrinsic_xyz";
+    eigen_like.canonical_ranges = false;
+    eigen_like.ranges[0] = {-pi, pi};  // this toy's first angle may be negative, its middle one beyond pi/2
+    eigen_like.ranges[1] = {-pi, pi};
+    eigen_like.ranges[2] = {-pi, pi};
+    EXPECT_EQ(judge_euler_failure("intrinsic_xyz", q, shifted, 80, false, &eigen_like), euler_failure::range_convention);
+    // Not explained by a range convention: quatref's ranges, or none probed, or outside the library's own.
+    euler_function canon = eigen_like;
+    canon.canonical_ranges = true;
+    EXPECT_EQ(judge_euler_failure("intrinsic_xyz", q, shifted, 80, false, &canon), euler_failure::angles);
+    EXPECT_EQ(judge_euler_failure("intrinsic_xyz", q, shifted, 80, false, nullptr), euler_failure::angles);
+    euler_function narrow = eigen_like;
+    narrow.ranges[1] = {-pi / 2, pi / 2};
+    EXPECT_EQ(judge_euler_failure("intrinsic_xyz", q, shifted, 80, false, &narrow), euler_failure::angles);
+}
+
+TEST(EulerJudge, AWrongRotationOrNaNIsNeverAConvention) {
+    using namespace quatref::audit;
+    constexpr double pi = 3.14159265358979323846;
+    euler_function lib;
+    lib.canonical_ranges = false;
+    for (auto& r : lib.ranges) r = {-7, 7};
+    const std::vector<double> q = {1, 0, 0, 0};
+    EXPECT_EQ(judge_euler_failure("intrinsic_zyx", q, {1e-12, 0, 0}, 80, false, &lib), euler_failure::rotation);  // 9000 u
+    EXPECT_EQ(judge_euler_failure("intrinsic_zyx", q, {NAN, 0, 0}, 80, false, &lib), euler_failure::non_finite);
+    // (pi, pi, pi) is the identity in intrinsic zyx ((a + pi, pi - b, c + pi) of (0, 0, 0)).
+    EXPECT_EQ(judge_euler_failure("intrinsic_zyx", q, {pi, pi, pi}, 80, false, &lib), euler_failure::range_convention);
+    // A non-unit q stands for q / |q|; binary32 counts in 2^-24.
+    EXPECT_LT(euler_rotation_error("intrinsic_zyx", {2, 0, 0, 0}, {0, 0, 0}, false), 1e-30);
+    EXPECT_NEAR(euler_rotation_error("intrinsic_zyx", q, {0x1p-24, 0, 0}, true), 1, 1e-9);
 }
 
 }  // namespace

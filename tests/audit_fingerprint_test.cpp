@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -167,6 +168,59 @@ TEST(Fingerprint, StorageOrderIsProbedOnTheRawWire) {
     EXPECT_FALSE(f.consistent);
     ASSERT_FALSE(f.problems.empty());
     EXPECT_NE(f.problems[0].find("storage probed scalar_last, declared scalar_first"), std::string::npos) << f.problems[0];
+}
+
+// The Euler probes (fingerprint_euler.cpp). The reference at double: all 48
+// functions, each the sequence it is named, in quatref's ranges, with the
+// third angle 0 at lock. A library whose "intrinsic_xyz" computes the angles of
+// intrinsic zyx (what Bullet's getEulerYPR does to its documented YXZ) is a
+// problem that names the sequence it really computes.
+class renamed_euler final : public quatref::vec::subject {
+public:
+    explicit renamed_euler(quatref::vec::subject& inner) : inner_(inner) {}
+    std::string name() const override { return "renamed"; }
+    std::string version() const override { return "1"; }
+    convention_spec convention() const override { return {}; }
+    quatref::vec::call_result call(const std::string& op, const quatref::vec::values& in) override {
+        if (op == "to_euler_intrinsic_xyz") return inner_.call("to_euler_intrinsic_zyx", in);
+        if (op.rfind("to_euler_", 0) == 0 || op.rfind("from_euler_", 0) == 0) return {quatref::vec::call_result::status::unsupported, {}, {}};
+        return inner_.call(op, in);
+    }
+
+private:
+    quatref::vec::subject& inner_;
+};
+
+TEST(Fingerprint, EulerFunctionsOfTheReference) {
+    auto ref = quatref::vec::make_builtin_subject("reference-double");
+    std::vector<std::string> problems;
+    const auto fns = quatref::audit::probe_euler(*ref, problems);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+    ASSERT_EQ(fns.size(), 48u);
+    for (const auto& f : fns) {
+        EXPECT_TRUE(f.consistent) << f.operation << ": " << f.evidence;
+        EXPECT_EQ(f.sequence, f.operation.substr(f.operation.find("_euler_") + 7)) << f.evidence;
+        if (f.operation.rfind("to_", 0) != 0) continue;
+        EXPECT_TRUE(f.canonical_ranges) << f.operation << ": " << f.range_text;
+        EXPECT_EQ(f.lock_rule, "third angle 0") << f.operation << ": " << f.gimbal_lock;
+        const bool proper = f.operation.back() == f.operation[f.operation.size() - 3];
+        EXPECT_EQ(f.ranges[1].first, proper ? 0 : -kPi / 2) << f.range_text;
+    }
+}
+
+TEST(Fingerprint, AnEulerFunctionComputingAnotherSequenceIsAProblem) {
+    auto ref = quatref::vec::make_builtin_subject("reference-double");
+    renamed_euler lib(*ref);
+    std::vector<std::string> problems;
+    const auto fns = quatref::audit::probe_euler(lib, problems);
+    ASSERT_EQ(fns.size(), 1u);
+    EXPECT_FALSE(fns[0].consistent);
+    EXPECT_EQ(fns[0].sequence, "intrinsic_zyx");
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("returns angles of intrinsic_zyx, not intrinsic_xyz"), std::string::npos) << problems[0];
+    // And probe() reports it among the fingerprint's problems.
+    const auto f = quatref::audit::probe(lib, nullptr, {});
+    EXPECT_FALSE(f.consistent);
 }
 
 }  // namespace

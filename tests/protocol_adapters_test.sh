@@ -64,6 +64,27 @@ cases = [
 ]
 if adapter == "scipy":
     cases.append(("product 0x0p+0 0x0p+0 0x0p+0 0x0p+0 %s" % I, "error"))  # scipy raises on a zero norm
+# Euler angles (every adapter here has the six intrinsic Tait-Bryan sequences one
+# way at least): a quarter turn about z is (pi/2, 0, 0) in intrinsic zyx and
+# (0, 0, pi/2) in intrinsic xyz, angles on the wire in the sequence's order.
+HALF_PI = "0x1.921fb54442d18p+0"
+cases += [
+    ("from_euler_intrinsic_zyx %s 0x0p+0 0x0p+0" % HALF_PI, ("pm", [0, 0, 0.5 ** 0.5, 0.5 ** 0.5])),
+    ("from_euler_intrinsic_xyz 0x0p+0 0x0p+0 %s" % HALF_PI, ("pm", [0, 0, 0.5 ** 0.5, 0.5 ** 0.5])),
+    ("from_euler_intrinsic_yxz 0x0p+0 0x0p+0 %s" % HALF_PI, ("pm", [0, 0, 0.5 ** 0.5, 0.5 ** 0.5])),
+]
+if adapter == "glmatrix-float32" or adapter == "glmatrix-array":
+    cases.append(("to_euler_intrinsic_zyx %s" % QZ, "unsupported"))  # gl-matrix has fromEuler only
+else:
+    cases += [("to_euler_intrinsic_zyx %s" % QZ, [1.5707963267948966, 0, 0]),
+              ("to_euler_intrinsic_xyz %s" % QZ, [0, 0, 1.5707963267948966])]
+if adapter == "scipy":  # lowercase (extrinsic) sequences and the modified Rodrigues parameters
+    cases += [("to_euler_extrinsic_xyz %s" % QZ, [0, 0, 1.5707963267948966]),
+              ("from_euler_extrinsic_zyz %s 0x0p+0 0x0p+0" % HALF_PI, ("pm", [0, 0, 0.5 ** 0.5, 0.5 ** 0.5])),
+              ("to_mrp %s" % QZ, [0, 0, 0.41421356237309503]),  # tan(pi/8)
+              ("from_rodrigues 0x0p+0 0x0p+0 0x1p+0", "unsupported")]  # no Gibbs vector in scipy 1.10
+elif adapter == "threejs":
+    cases.append(("to_euler_extrinsic_xyz %s" % QZ, "unsupported"))  # three's orders are intrinsic
 
 def run(lines, quit):
     text = "quatref-protocol 1\n" + "".join(l + "\n" for l in lines) + ("quit\n" if quit else "")
