@@ -15,6 +15,20 @@ namespace quatref::vec {
 /// or T = float ("reference-float", declared binary32: the reference's formulas
 /// in float, for the binary32 vectors and the laws' binary32 inputs). Every
 /// operation of the catalogue; invalid input throws quatref::ref::invalid_input.
+/// The operations of CONVENTIONS.md sections 13-14, declared alike by the
+/// built-in adapters that define them (sequence: "intrinsic_zyx", ...).
+#define QUATREF_PARAMETER_OPERATIONS                                                  \
+    static quat_d from_euler(const std::string& sequence, const vec3_d& angles);       \
+    static vec3_d to_euler(const std::string& sequence, const quat_d& q);              \
+    static vec3_d to_rodrigues(const quat_d& q);                                       \
+    static quat_d from_rodrigues(const vec3_d& g);                                     \
+    static vec3_d compose_rodrigues(const vec3_d& g2, const vec3_d& g1);               \
+    static vec3_d rodrigues_rate(const vec3_d& g, const vec3_d& w);                    \
+    static vec3_d to_mrp(const quat_d& q);                                             \
+    static quat_d from_mrp(const vec3_d& p);                                           \
+    static vec3_d mrp_shadow(const vec3_d& p);                                         \
+    static vec3_d mrp_rate(const vec3_d& p, const vec3_d& w);
+
 template <class T>
 struct reference_adapter {
     static constexpr const char* name = sizeof(T) == sizeof(float) ? "reference-float" : "reference-double";
@@ -44,17 +58,7 @@ struct reference_adapter {
     static vec3_d to_rotation_vector(const quat_d& q);
     static quat_d slerp(const quat_d& a, const quat_d& b, double t);
     static double angle_between(const quat_d& a, const quat_d& b);
-    // CONVENTIONS.md sections 13-14 (sequence: "intrinsic_zyx", ...).
-    static quat_d from_euler(const std::string& sequence, const vec3_d& angles);
-    static vec3_d to_euler(const std::string& sequence, const quat_d& q);
-    static vec3_d to_rodrigues(const quat_d& q);
-    static quat_d from_rodrigues(const vec3_d& g);
-    static vec3_d compose_rodrigues(const vec3_d& g2, const vec3_d& g1);
-    static vec3_d rodrigues_rate(const vec3_d& g, const vec3_d& w);
-    static vec3_d to_mrp(const quat_d& q);
-    static quat_d from_mrp(const vec3_d& p);
-    static vec3_d mrp_shadow(const vec3_d& p);
-    static vec3_d mrp_rate(const vec3_d& p, const vec3_d& w);
+    QUATREF_PARAMETER_OPERATIONS  // CONVENTIONS.md sections 13-14
 };
 using reference_double_adapter = reference_adapter<double>;
 using reference_float_adapter = reference_adapter<float>;
@@ -90,16 +94,7 @@ struct naive_adapter {
     static vec3_d to_rotation_vector(const quat_d& q);
     static quat_d slerp(const quat_d& a, const quat_d& b, double t);
     static double angle_between(const quat_d& a, const quat_d& b);
-    static quat_d from_euler(const std::string& sequence, const vec3_d& angles);
-    static vec3_d to_euler(const std::string& sequence, const quat_d& q);
-    static vec3_d to_rodrigues(const quat_d& q);
-    static quat_d from_rodrigues(const vec3_d& g);
-    static vec3_d compose_rodrigues(const vec3_d& g2, const vec3_d& g1);
-    static vec3_d rodrigues_rate(const vec3_d& g, const vec3_d& w);
-    static vec3_d to_mrp(const quat_d& q);
-    static quat_d from_mrp(const vec3_d& p);
-    static vec3_d mrp_shadow(const vec3_d& p);
-    static vec3_d mrp_rate(const vec3_d& p, const vec3_d& w);
+    QUATREF_PARAMETER_OPERATIONS
 };
 
 /// Registration: one factory per built-in subject (used by builtin.cpp).
