@@ -189,7 +189,9 @@ TEST_P(Adapter, EulerAnglesOfAGenericRotation) {
             ++answered;
             expect(op.name, {angles}, q, tol, true);
         } else {
-            const call_result r = s_->call(op.name, q);
+            // to_euler takes q; matrix_to_euler takes q's active matrix.
+            const bool from_matrix = op.name.rfind("matrix_", 0) == 0;
+            const call_result r = s_->call(op.name, from_matrix ? ref->call("to_matrix", q).outputs : q);
             if (r.st == status::unsupported) continue;
             ++answered;
             ASSERT_EQ(r.st, status::ok) << op.name;
@@ -200,7 +202,7 @@ TEST_P(Adapter, EulerAnglesOfAGenericRotation) {
         }
     }
     if (GetParam() == "reference-double") {
-        EXPECT_EQ(answered, 48);
+        EXPECT_EQ(answered, 72);  // from_euler, to_euler and matrix_to_euler, 24 sequences each
     }
 }
 

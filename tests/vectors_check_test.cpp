@@ -77,6 +77,7 @@ TEST(CheckBuiltinSubjects, NaiveFailsExactlyInItsKnownCategories) {
         {"to_euler_intrinsic_zyx", "NearGimbalLock"}, {"to_euler_intrinsic_zxz", "NonUnit"},
         {"to_rodrigues", "ParameterSingularity"}, {"to_mrp", "NonUnit"}, {"mrp_shadow", "ZeroVector"},
         {"from_rodrigues", "Huge"}, {"from_mrp", "Huge"},
+        {"matrix_to_euler_intrinsic_zyx", "GimbalLock"}, {"matrix_to_euler_extrinsic_zyz", "NearGimbalLock"},
     };
     for (const auto& e : expected) EXPECT_TRUE(seen.count(e)) << "naive should fail " << e.first << " on " << e.second;
 }

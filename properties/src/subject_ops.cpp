@@ -113,6 +113,9 @@ quat<double> subject_ops::from_euler(const std::string& seq, const vec3<double>&
 vec3<double> subject_ops::to_euler(const std::string& seq, const quat<double>& q) const {
     return v_of(call("to_euler_" + seq, {flat(q)})[0]);
 }
+vec3<double> subject_ops::matrix_to_euler(const std::string& seq, const mat3<double>& m) const {
+    return v_of(call("matrix_to_euler_" + seq, {flat(m)})[0]);
+}
 vec3<double> subject_ops::to_rodrigues(const quat<double>& q) const { return v_of(call("to_rodrigues", {flat(q)})[0]); }
 quat<double> subject_ops::from_rodrigues(const vec3<double>& g) const { return q_of(call("from_rodrigues", {flat(g)})[0]); }
 vec3<double> subject_ops::compose_rodrigues(const vec3<double>& g2, const vec3<double>& g1) const {

@@ -20,6 +20,7 @@ namespace quatref::vec {
 #define QUATREF_PARAMETER_OPERATIONS                                                  \
     static quat_d from_euler(const std::string& sequence, const vec3_d& angles);       \
     static vec3_d to_euler(const std::string& sequence, const quat_d& q);              \
+    static vec3_d matrix_to_euler(const std::string& sequence, const mat3_d& m);       \
     static vec3_d to_rodrigues(const quat_d& q);                                       \
     static quat_d from_rodrigues(const vec3_d& g);                                     \
     static vec3_d compose_rodrigues(const vec3_d& g2, const vec3_d& g1);               \

@@ -67,6 +67,10 @@ struct fast_adapter {
     static vec3_d to_euler(const std::string& seq, const quat_d& q) {
         return out(f::to_euler(f::euler_sequence_from_name(seq), in(q)));
     }
+    /// The angles of the nearest rotation: from_matrix, then to_euler.
+    static vec3_d matrix_to_euler(const std::string& seq, const mat3_d& m) {
+        return out(f::to_euler(f::euler_sequence_from_name(seq), f::from_matrix(in(m))));
+    }
     static vec3_d to_rodrigues(const quat_d& q) { return out(f::to_rodrigues(in(q))); }
     static quat_d from_rodrigues(const vec3_d& g) { return out(f::from_rodrigues(in(g))); }
     static vec3_d compose_rodrigues(const vec3_d& g2, const vec3_d& g1) { return out(f::compose_rodrigues(in(g2), in(g1))); }

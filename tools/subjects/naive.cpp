@@ -51,6 +51,8 @@
 //                        lost near gimbal lock, and at gimbal lock atan2(0, 0) for
 //                        the other two (the wrong rotation); non-unit q wrong.
 //   from_euler           the product of the three axis quaternions: fine.
+//   matrix_to_euler      the same asin/acos formulas on the matrix as given: an
+//                        entry beyond 1 (a non-orthogonal matrix) gives NaN.
 //   to_rodrigues         v / w: inf or NaN at a half turn (not an error).
 //   from_rodrigues       [1, g] / sqrt(1 + |g|^2) unscaled: |g|^2 overflows.
 //   to_mrp               v / (1 + w) after flipping to w >= 0: assumes |q| = 1.
@@ -241,6 +243,15 @@ vec3_d naive_adapter::to_euler(const std::string& seq, const quat_d& q) {
     const axes s = parse_axes(seq);
     double r[3][3];
     unit_matrix(q, r);
+    if (!s.extrinsic) return intrinsic_from_matrix(s.i, s.j, s.k, r);
+    const vec3_d v = intrinsic_from_matrix(s.k, s.j, s.i, r);
+    return {v.z, v.y, v.x};
+}
+vec3_d naive_adapter::matrix_to_euler(const std::string& seq, const mat3_d& m) {
+    const axes s = parse_axes(seq);
+    double r[3][3];
+    for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) r[a][c] = m.m[a][c];
     if (!s.extrinsic) return intrinsic_from_matrix(s.i, s.j, s.k, r);
     const vec3_d v = intrinsic_from_matrix(s.k, s.j, s.i, r);
     return {v.z, v.y, v.x};

@@ -123,6 +123,9 @@ template <class D> quat_d reference_adapter<D>::from_euler(const std::string& se
 template <class D> vec3_d reference_adapter<D>::to_euler(const std::string& seq, const quat_d& q) {
     return out(ref::to_euler(ref::parse_euler_sequence(seq), in<D>(q)));
 }
+template <class D> vec3_d reference_adapter<D>::matrix_to_euler(const std::string& seq, const mat3_d& m) {
+    return out(ref::euler_from_active_matrix(ref::parse_euler_sequence(seq), in<D>(m)));
+}
 template <class D> vec3_d reference_adapter<D>::to_rodrigues(const quat_d& q) { return out(ref::to_rodrigues(in<D>(q))); }
 template <class D> quat_d reference_adapter<D>::from_rodrigues(const vec3_d& g) { return out(ref::from_rodrigues(in<D>(g))); }
 template <class D> vec3_d reference_adapter<D>::compose_rodrigues(const vec3_d& g2, const vec3_d& g1) {

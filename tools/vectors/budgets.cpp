@@ -43,6 +43,7 @@ budget_info budget_for(const operation_info& op) {
     // The 24 sequences share one derivation each (vectors/README.md).
     if (op.name.rfind("from_euler_", 0) == 0) return {40, "from_euler"};
     if (op.name.rfind("to_euler_", 0) == 0) return {80, "to_euler"};
+    if (op.name.rfind("matrix_to_euler_", 0) == 0) return {96, "matrix_to_euler"};
     return table.at(op.name);
 }
 

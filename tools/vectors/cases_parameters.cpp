@@ -146,6 +146,49 @@ void to_euler_cases(builder& b, const r::euler_sequence& s, long n) {
     b.add({Q{1, inf, 0, 0}}, {"NonFinite"}, "infinite component");
 }
 
+/// The rounded active matrices of to_euler's kinds of rotation (random, at
+/// and near gimbal lock, near the wrap), and non-orthogonal ones (the nearest
+/// rotation's angles are meant; an entry beyond 1 is where asin fails).
+/// (A matrix exactly at lock with exact entries is left out: Shepperd's square
+/// roots put its quaternion 2^-201 off the lock, where the split of a and c
+/// is decided by the last bits and the two backends cannot certify it.)
+void matrix_to_euler_cases(builder& b, const r::euler_sequence& s, long n) {
+    auto& src = b.src();
+    const long nr = std::max(8L, n / 8);
+    for (long i = 0; i < nr; ++i) b.add({matrix_of(unit_random(src), false)}, {"Random"}, "the rounded matrix of a uniform rotation");
+    for (bool upper : {true, false}) {
+        const Q u = unit_random(src);
+        b.add({matrix_of(locked_quaternion(s, upper, u[0], u[1]), false)}, {"GimbalLock"},
+              "the rounded matrix of a rotation exactly at gimbal lock");
+        for (int k = 3; k <= 12; k += 3) {
+            const V a = {src.uniform(-3, 3), 0, src.uniform(-3, 3)};
+            const r::vec3<mp> ang{mp(a[0]), inside(s, upper, mp(1) / pow(mp(10), k)), mp(a[2])};
+            b.add({matrix_of(round_quat(r::from_euler(s, ang)), false)}, {"NearGimbalLock"},
+                  "middle angle 1e-" + std::to_string(k) + " from gimbal lock");
+        }
+        // A locked matrix scaled by 1 + 2^-40: the lock entry is beyond 1 (asin's NaN).
+        auto m = matrix_of(locked_quaternion(s, upper, u[0], u[1]), false);
+        for (double& e : m) e *= 1 + 0x1p-40;
+        b.add({m}, {"GimbalLock", "NonOrthogonal"}, "a locked rotation's matrix times 1 + 2^-40: an entry beyond 1");
+    }
+    for (long i = 0; i < nr / 4; ++i) {
+        auto m = matrix_of(unit_random(src), false);
+        const int k = 20 + static_cast<int>(src.below(20));
+        for (double& e : m) e += std::ldexp(src.uniform(), -k);
+        b.add({m}, {"NonOrthogonal"}, "rotation + 2^-" + std::to_string(k) + " noise");
+    }
+    {
+        const V mid = canonical_angles(s, src);
+        b.add({matrix_of(round_quat(r::from_euler(s, r::vec3<mp>{r::pi<mp>() - mp(1) / pow(mp(2), 30), mp(mid[1]),
+                                                                   mp(mid[2])})), false)},
+              {"AngleWrap"}, "first angle pi - 2^-30");
+    }
+    b.add({std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}}, {"Structured", "Identity"}, "the identity");
+    b.add({std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, -1}}, {"Reflection", "Structured"}, "diag(1, 1, -1)");
+    b.add({std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 0}}, {"Singular", "Structured"}, "diag(1, 1, 0)");
+    b.add({std::vector<double>{1, 0, 0, 0, nan_, 0, 0, 0, 1}}, {"NonFinite"}, "NaN entry");
+}
+
 /// g = tan(psi/2) n or p = tan(psi/4) n for a random axis, in MPFR, rounded.
 V parameters_of(double_source& src, const mp& psi, bool modified) {
     const V n = unit_axis(src);
@@ -251,6 +294,7 @@ bool build_parameter_cases(builder& b, const operation_info& op, long n) {
     if (!seq.empty()) {
         const r::euler_sequence s = r::parse_euler_sequence(seq);
         if (op.name.rfind("from_", 0) == 0) from_euler_cases(b, s, n);
+        else if (op.name.rfind("matrix_", 0) == 0) matrix_to_euler_cases(b, s, n);
         else to_euler_cases(b, s, n);
         return true;
     }

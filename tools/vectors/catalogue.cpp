@@ -110,6 +110,9 @@ const std::vector<operation_info>& operations() {
                            false, "sec. 5"});
             ops.push_back({"to_euler_" + seq, "euler", {{"q", k::quat}}, {{"angles", k::vec3}}, m::euler, false, false,
                            "sec. 5"});
+            // From an active rotation matrix (of the nearest rotation, as from_matrix).
+            ops.push_back({"matrix_to_euler_" + seq, "euler", {{"m", k::mat3}}, {{"angles", k::vec3}}, m::euler, false,
+                           false, "sec. 5, 21, 22"});
         }
     return ops;
     }();
@@ -117,7 +120,7 @@ const std::vector<operation_info>& operations() {
 }
 
 std::string euler_sequence_of(const std::string& op) {
-    for (const char* prefix : {"from_euler_", "to_euler_"})
+    for (const char* prefix : {"from_euler_", "to_euler_", "matrix_to_euler_"})
         if (op.rfind(prefix, 0) == 0) return op.substr(std::string(prefix).size());
     return "";
 }

@@ -63,7 +63,8 @@ struct operation_info {
 
 const std::vector<operation_info>& operations();
 
-/// For the Euler-angle operations ("from_euler_intrinsic_zyx", "to_euler_extrinsic_xyx", ...):
+/// For the Euler-angle operations ("from_euler_intrinsic_zyx", "to_euler_extrinsic_xyx",
+/// "matrix_to_euler_intrinsic_zyx", ...):
 /// the sequence's name ("intrinsic_zyx"); empty for every other operation.
 std::string euler_sequence_of(const std::string& op_name);
 /// Throws std::invalid_argument for an unknown name.

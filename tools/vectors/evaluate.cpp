@@ -129,7 +129,10 @@ std::vector<outputs<T>> compute(const test_case& c, T& scale) {
         // to_euler: the scale is the angles' condition number kappa = 1/|cos b|
         // (Tait-Bryan) or 1/|sin b| (proper), infinite at gimbal lock, where
         // only the rotation and the ranges are judged (vectors/README.md).
-        const quat<T> q = q_of<T>(in[0]);
+        // matrix_to_euler: the same, for the quaternion of the nearest rotation.
+        const quat<T> q = op.rfind("matrix_", 0) == 0
+                              ? detail::named(op.c_str(), [&] { return quaternion_from_active_matrix(m_of<T>(in[0])); })
+                              : q_of<T>(in[0]);
         const vec3<T> e = to_euler(es, q);
         using std::cos;
         using std::sin;

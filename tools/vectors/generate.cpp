@@ -182,7 +182,8 @@ std::optional<std::string> test_line(const test_case& c, const operation_info& o
     }
     if (op.m == metric::normwise || op.m == metric::euler) t["scale"] = format_hex(ev.scale);
     const double base = budget_for(op).budget;
-    if (op.name == "from_matrix" && std::find(c.flags.begin(), c.flags.end(), "NonOrthogonal") != c.flags.end())
+    if ((op.name == "from_matrix" || op.name.rfind("matrix_to_euler_", 0) == 0) &&
+        std::find(c.flags.begin(), c.flags.end(), "NonOrthogonal") != c.flags.end())
         t["budget"] = non_orthogonal_budget(base, orthogonality_defect(c.inputs[0]), c.conv.single());
     if (const double b = angle_aware_budget(op, base, c.inputs); b > base) {
         // An angle so large that the budget exceeds 2^53 u leaves no correct digit

@@ -132,6 +132,9 @@ public:
                 if (op.rfind("from_", 0) == 0) {
                     if constexpr (requires { A::from_euler(seq, to_vec3(in[0])); })
                         return {call_result::status::ok, outs(A::from_euler(seq, to_vec3(in[0]))), {}};
+                } else if (op.rfind("matrix_", 0) == 0) {
+                    if constexpr (requires { A::matrix_to_euler(seq, to_mat3(in[0])); })
+                        return {call_result::status::ok, outs(A::matrix_to_euler(seq, to_mat3(in[0]))), {}};
                 } else if constexpr (requires { A::to_euler(seq, to_quat(in[0])); }) {
                     return {call_result::status::ok, outs(A::to_euler(seq, to_quat(in[0]))), {}};
                 }

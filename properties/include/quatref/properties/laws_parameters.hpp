@@ -223,6 +223,28 @@ struct parameters : law_base<Ops> {
                        name + ": " + show(e));
     }
 
+    /// matrix_to_euler(to_matrix(q)) makes q's rotation: to_matrix within B_m u
+    /// per entry (Frobenius 3 B_m u), which moves the nearest rotation by at most
+    /// 2 ||dM||_F / (sigma_min + sigma_min') <= 3 B_m u (1 + 2^-40) in Frobenius
+    /// norm (Li 1995), i.e. by (pi / (2 sqrt 2)) 3 B_m u < 3.34 B_m u in angle; the
+    /// computed matrix is non-orthogonal by d = ||M^T M - I||_F, so matrix_to_euler
+    /// is held to its budget B_me + d/u (vectors/README.md). A passive
+    /// convention's matrix is transposed exactly first (matrix_to_euler takes R).
+    static void euler_from_matrix_agrees(const Ops& ops) {
+        const auto seqs = offered(ops, "matrix_to_euler_");
+        RC_PRE(!seqs.empty());
+        const std::string name = *rc::gen::elementOf(seqs).as("sequence");
+        const ref::euler_sequence s = ref::parse_euler_sequence(name);
+        const quat_in q = *gen::rotation().as("q");
+        mat3<R> m = ops.to_matrix(lift<R>(q));
+        if (ops.convention().sense == "passive") m = ref::transpose(m);
+        const vec3<W> e = widen<W>(ops.matrix_to_euler(name, m));
+        const W u = ops.u(), d = orthogonality_defect(widen<W>(m));
+        const W tol = (B(("matrix_to_euler_" + name).c_str()) + W(334) / W(100) * B("to_matrix")) * u + d + ops.underflow();
+        require_within("rotation of matrix_to_euler(to_matrix(q)) against q's", rotation_angle_between(ref::from_euler(s, e), lift<W>(q)),
+                       tol, u, "(B_me + 3.34 B_m) u + d", name + ": " + show(e));
+    }
+
     /// to_rodrigues(from_rodrigues(g)) = g: from_rodrigues's rotation error
     /// B_fr u moves the exact parameters by (1 + |g|^2) B_fr u / 2 (with the
     /// norm error, which g = v/q0 ignores); to_rodrigues adds B_tr u |g|.
@@ -340,6 +362,8 @@ struct parameters : law_base<Ops> {
         v.push_back(make_law<Ops>("euler_gimbal_lock_third_angle_zero", e, {"to_euler_*"}, 1,
                                   "at exact gimbal lock the third angle is 0 (quatref's documented rule; a convention)",
                                   euler_gimbal_lock_third_angle_zero));
+        v.push_back(make_law<Ops>("euler_from_matrix_agrees", e, {"matrix_to_euler_*", "to_matrix"}, 1,
+                                  "matrix_to_euler(to_matrix(q)) makes q's rotation", euler_from_matrix_agrees));
         v.push_back(make_law<Ops>("rodrigues_round_trip", p, {"to_rodrigues", "from_rodrigues"}, 1,
                                   "to_rodrigues(from_rodrigues(g)) = g", rodrigues_round_trip));
         v.push_back(make_law<Ops>("rodrigues_composition_is_product", p, {"compose_rodrigues", "from_rodrigues", "product"}, 1,

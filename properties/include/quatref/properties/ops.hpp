@@ -92,6 +92,7 @@ public:
     // CONVENTIONS.md sections 13-14; `sequence` names one of the 24 ("intrinsic_zyx").
     quat<double> from_euler(const std::string& sequence, const vec3<double>& angles) const;
     vec3<double> to_euler(const std::string& sequence, const quat<double>& q) const;
+    vec3<double> matrix_to_euler(const std::string& sequence, const mat3<double>& m) const;
     vec3<double> to_rodrigues(const quat<double>& q) const;
     quat<double> from_rodrigues(const vec3<double>& g) const;
     vec3<double> compose_rodrigues(const vec3<double>& g2, const vec3<double>& g1) const;

@@ -73,6 +73,9 @@ public:
     vec3<T> to_euler(const std::string& s, const quat<T>& q) const {
         return wrap([&] { return ref::to_euler(ref::parse_euler_sequence(s), q); });
     }
+    vec3<T> matrix_to_euler(const std::string& s, const mat3<T>& m) const {
+        return wrap([&] { return ref::euler_from_active_matrix(ref::parse_euler_sequence(s), m); });
+    }
     vec3<T> to_rodrigues(const quat<T>& q) const { return wrap([&] { return ref::to_rodrigues(q); }); }
     quat<T> from_rodrigues(const vec3<T>& g) const { return wrap([&] { return ref::from_rodrigues(g); }); }
     vec3<T> compose_rodrigues(const vec3<T>& g2, const vec3<T>& g1) const {
