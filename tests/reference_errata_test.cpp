@@ -1170,8 +1170,8 @@ TEST(DocumentCorrect, Sec5ThreeParameterSetsAreSingularTheQuaternionKinematicsIs
         const quat<T> q1 = from_euler(zyx, vec3<T>{a, h, c}), q2 = from_euler(zyx, vec3<T>{a + t, h, c + t});
         // 201-bit rounding of pi/2 only: the two differ by O(eps), not O(t).
         EXPECT_LE(angle_between(q1, q2), T(64) * eps) << "t = " << t;
-        EXPECT_TRUE(at_gimbal_lock(zyx, quat<T>{T(1), T(0), T(1), T(0)}));
     }
+    EXPECT_TRUE(at_gimbal_lock(zyx, quat<T>{T(1), T(0), T(1), T(0)}));
     // Rodrigues parameters: none for a half turn; |g| = tan(psi/2) grows without bound.
     EXPECT_THROW(to_rodrigues(quat<T>{T(0), T(0), T(1), T(0)}), invalid_input);
     const T tiny = T(1) / pow(T(2), 100);

@@ -173,15 +173,15 @@ std::vector<check> identity_checks(const options& opt, const std::string& be) {
                              to_euler(es, from_euler(es, ang))), u);
         // §14. g = v / q0 needs q0 away from 0: q0 >= 1/4 here (else skipped).
         if (abs_(q.w) >= T(1) / T(4)) {
-            gibbs.add(max_diff_up_to_sign(from_rodrigues(to_rodrigues(q)), q), u);
+            const vec3<T> gq = to_rodrigues(q);
+            gibbs.add(max_diff_up_to_sign(from_rodrigues(gq), q), u);
             if (abs_(p.w) >= T(1) / T(4)) {
                 const quat<T> qp = hamilton(q, p);
                 if (abs_(qp.w) >= T(1) / T(4)) {
-                    const vec3<T> gc = compose_rodrigues(to_rodrigues(q), to_rodrigues(p));
+                    const vec3<T> gc = compose_rodrigues(gq, to_rodrigues(p));
                     gibbs_c.add(max_diff(gc, to_rodrigues(qp)), u * (T(1) + length(gc)));
                 }
             }
-            const vec3<T> gq = to_rodrigues(q);
             const quat<T> qd = scale(T(1) / T(2), hamilton(q, quat<T>::pure(in.w)));
             const vec3<T> gd = (T(1) / q.w) * qd.vec() - (qd.w / (q.w * q.w)) * q.vec();
             const T gs = T(1) + length(gq);

@@ -228,6 +228,13 @@ vec3_d intrinsic_from_matrix(int i, int j, int k, const double r[3][3]) {
         return {std::atan2(r[j][i], -s * r[l][i]), std::acos(r[i][i]), std::atan2(r[i][j], s * r[i][l])};
     return {std::atan2(-s * r[j][l], r[l][l]), std::asin(s * r[i][l]), std::atan2(-s * r[i][j], r[i][i])};
 }
+/// The angles of any sequence off a matrix: extrinsic (i, j, k) read as intrinsic (k, j, i).
+vec3_d angles_of_matrix(const std::string& seq, const double r[3][3]) {
+    const axes s = parse_axes(seq);
+    if (!s.extrinsic) return intrinsic_from_matrix(s.i, s.j, s.k, r);
+    const vec3_d v = intrinsic_from_matrix(s.k, s.j, s.i, r);
+    return {v.z, v.y, v.x};
+}
 vec3_d cross3(const vec3_d& a, const vec3_d& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -240,22 +247,11 @@ quat_d naive_adapter::from_euler(const std::string& seq, const vec3_d& a) {
     return s.extrinsic ? mul(mul(qc, qb), qa) : mul(mul(qa, qb), qc);
 }
 vec3_d naive_adapter::to_euler(const std::string& seq, const quat_d& q) {
-    const axes s = parse_axes(seq);
     double r[3][3];
     unit_matrix(q, r);
-    if (!s.extrinsic) return intrinsic_from_matrix(s.i, s.j, s.k, r);
-    const vec3_d v = intrinsic_from_matrix(s.k, s.j, s.i, r);
-    return {v.z, v.y, v.x};
+    return angles_of_matrix(seq, r);
 }
-vec3_d naive_adapter::matrix_to_euler(const std::string& seq, const mat3_d& m) {
-    const axes s = parse_axes(seq);
-    double r[3][3];
-    for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) r[a][c] = m.m[a][c];
-    if (!s.extrinsic) return intrinsic_from_matrix(s.i, s.j, s.k, r);
-    const vec3_d v = intrinsic_from_matrix(s.k, s.j, s.i, r);
-    return {v.z, v.y, v.x};
-}
+vec3_d naive_adapter::matrix_to_euler(const std::string& seq, const mat3_d& m) { return angles_of_matrix(seq, m.m); }
 vec3_d naive_adapter::to_rodrigues(const quat_d& q) { return {q.x / q.w, q.y / q.w, q.z / q.w}; }
 quat_d naive_adapter::from_rodrigues(const vec3_d& g) {
     const double r = 1 / std::sqrt(1 + dot3(g, g));
