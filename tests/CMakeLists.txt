@@ -47,6 +47,8 @@ set_tests_properties(cli.selftest_passes cli.gate_passes cli.unknown_command_is_
 quatref_add_test(vectors_protocol_parse_test LABEL unit SOURCES vectors_protocol_parse_test.cpp LIBS quatref::vectors)
 quatref_add_test(vectors_numbers_test LABEL unit
   SOURCES vectors_numbers_test.cpp LIBS quatref::vectors)
+quatref_add_test(vectors_certification_test LABEL unit
+  SOURCES vectors_certification_test.cpp LIBS quatref::vectors)
 quatref_add_test(subjects_test LABEL unit
   SOURCES subjects_test.cpp LIBS quatref::subjects)
 

@@ -6,7 +6,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # vectors are byte-identical on gcc and clang.
 add_library(quatref_vectors STATIC
   vectors/catalogue.cpp vectors/numbers.cpp vectors/budgets.cpp
-  vectors/cases.cpp vectors/cases_parameters.cpp vectors/euler_metric.cpp vectors/evaluate.cpp vectors/generate.cpp vectors/check.cpp vectors/manifest.cpp vectors/exec_subject.cpp vectors/expectations.cpp)
+  vectors/cases.cpp vectors/cases_parameters.cpp vectors/euler_metric.cpp vectors/evaluate.cpp vectors/exact.cpp vectors/exact_facts.cpp vectors/generate.cpp vectors/check.cpp vectors/manifest.cpp vectors/exec_subject.cpp vectors/expectations.cpp)
 add_library(quatref::vectors ALIAS quatref_vectors)
 # Its headers are included by their flat names (<subject.hpp>); installed, they
 # keep them in include/quatref/vectors/, which the exported target adds.

@@ -1,7 +1,11 @@
-// quatref vectors — the expected outputs of a case, certified: computed by
-// the reference on both backends (MPFR and cpp_bin_float, 201 bits; again at
-// 2325 bits when 201 are not enough), written only if the backends agree far
-// beyond double precision and the correctly rounded double is unambiguous.
+// quatref vectors — the expected outputs of a case, certified independently of
+// any working precision's rounding noise (vectors/README.md, "How the values
+// are certified"): the rational operations in exact rational arithmetic; the
+// others by the reference at two clearly different precisions on two backends
+// (cpp_bin_float 201 bits, MPFR 433 bits; MPFR 433 and 2325 bits when that
+// does not decide), each within a derived error bound of the other, rounded
+// only when the whole enclosure rounds to one double and one 44-digit decimal
+// (Ziv's test); zeros, pi and gimbal lock decided exactly (exact_facts.hpp).
 #pragma once
 
 #include "cases.hpp"
@@ -26,16 +30,18 @@ struct evaluation {
     double scale = 1;                  ///< the normwise metric's scale (vectors/README.md)
     bool certified = true;
     std::string why_not;               ///< when not certified: which check failed
-    int precision_bits = 201;          ///< the precision the answer was certified at
+    int precision_bits = 433;          ///< the precision the answer was certified at (0: exact)
 };
 
 inline constexpr int exact_digits = 44;   ///< significant digits of the exact values (>= 40)
-inline constexpr int certify_digits = 45; ///< backends must agree to this many digits
+/// Every one of the exact_digits is certified (the provenance's certified_digits).
+inline constexpr int certify_digits = exact_digits;
 
 evaluation evaluate(const test_case& c);
 
-/// The answer of one backend alone, at 201 bits, rounded to double, without
-/// certification (for benchmarks: what each backend costs). Throws for invalid input.
+/// The answer of one backend alone (MPFR at 433 bits, cpp_bin_float at 201),
+/// rounded to double, without certification (for benchmarks: what each
+/// backend costs). Throws for invalid input.
 enum class backend { mpfr, cpp_bin_float };
 values compute_with(backend b, const test_case& c);
 

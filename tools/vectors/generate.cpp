@@ -6,6 +6,7 @@
 #include "numbers.hpp"
 
 #include <nlohmann/json.hpp>
+#include <gmp.h>
 #include <mpfr.h>
 
 #include <fcntl.h>
@@ -101,8 +102,9 @@ double orthogonality_defect(const std::vector<double>& m) {
 }
 
 std::string provenance_backends() {
-    return std::string("MPFR ") + mpfr_get_version() + " and Boost cpp_bin_float " + std::to_string(BOOST_VERSION / 100000) +
-           "." + std::to_string(BOOST_VERSION / 100 % 1000) + ", 201 bits (2325 bits where needed)";
+    return std::string("exact rationals (GMP ") + gmp_version + " mpq) for the rational operations; Boost cpp_bin_float " +
+           std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + " at 201 bits and MPFR " +
+           mpfr_get_version() + " at 433 bits (433 and 2325 bits where needed) with Ziv's rounding test for the others";
 }
 
 }  // namespace

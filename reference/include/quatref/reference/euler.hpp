@@ -104,11 +104,25 @@ T hypot_of(const T& a, const T& b) {
     return sqrt_of(a * a + b * b);
 }
 
+}  // namespace detail
+
+/// Gimbal lock as a decision made by the caller. `detect` (the default) finds
+/// it from q, exactly when q's components are exact (atan2 pairs of sums of
+/// two inputs vanish only when those sums are exactly 0). A caller whose q is
+/// itself rounded (the quaternion of a nearest rotation) decides exactly
+/// elsewhere and says which pair of section 13 is lost: `delta_lost` (Tait-Bryan
+/// b = +pi/2, proper b = 0), `sigma_lost` (Tait-Bryan b = -pi/2, proper b = pi),
+/// or `none`. The pairs are those of the intrinsic sequence computed (for an
+/// extrinsic sequence, the reversed intrinsic one).
+enum class euler_lock { detect, none, sigma_lost, delta_lost };
+
+namespace detail {
 /// The angles of intrinsic (i, j, k) for q (section 13, quaternion-direct).
 /// At gimbal lock the angle zeroed is the third (zero_first = false) or the
 /// first (zero_first = true, for an extrinsic sequence read reversed).
 template <class T>
-vec3<T> intrinsic_angles(const euler_sequence& s, const quat<T>& q, bool zero_first) {
+vec3<T> intrinsic_angles(const euler_sequence& s, const quat<T>& q, bool zero_first,
+                         euler_lock lock = euler_lock::detect) {
     using std::atan2;
     const vec3<T> v = q.vec();
     const T q0 = q.w, qi = axis_of(v, s.i), qj = axis_of(v, s.j);
@@ -119,14 +133,18 @@ vec3<T> intrinsic_angles(const euler_sequence& s, const quat<T>& q, bool zero_fi
     if (s.proper()) sig_c = q0, sig_s = qi, del_c = qj, del_s = ql;
     else sig_c = q0 + qj, sig_s = qi + ql, del_c = q0 - qj, del_s = qi - ql;
     const T sig_r = hypot_of(sig_c, sig_s), del_r = hypot_of(del_c, del_s);
-    const bool sigma_lost = sig_r == T(0);
-    const bool delta_lost = del_r == T(0);
+    const bool sigma_lost = lock == euler_lock::detect ? sig_r == T(0) : lock == euler_lock::sigma_lost;
+    const bool delta_lost = lock == euler_lock::detect ? del_r == T(0) : lock == euler_lock::delta_lost;
     // Proper: b = 2 atan2(sin(b/2), cos(b/2)). Tait-Bryan: b = 2 beta - pi/2
     // would cancel near b = 0 (and give 1e-60 instead of an exact 0); instead
     // with |q| = 1, sin b = -cos(2 beta) = (sig_r^2 - del_r^2)/2 = 2 (q0 qj + qi ql')
     // and cos b = sin(2 beta) = sig_r del_r (both scale as |q|^2, which atan2
     // ignores), so b = atan2(2 (q0 qj + qi ql'), sig_r del_r).
-    const T b = s.proper() ? T(2) * atan2(del_r, sig_r) : atan2(T(2) * (q0 * qj + qi * ql), sig_r * del_r);
+    T b = s.proper() ? T(2) * atan2(del_r, sig_r) : atan2(T(2) * (q0 * qj + qi * ql), sig_r * del_r);
+    // At a decided lock the lost radius is 0 exactly, so b is what the formula
+    // gives there: Tait-Bryan +-pi/2, proper 0 or pi.
+    if (delta_lost) b = s.proper() ? T(0) : pi<T>() / T(2);
+    if (sigma_lost) b = s.proper() ? pi<T>() : -pi<T>() / T(2);
     const T sigma = sigma_lost ? T(0) : atan2(sig_s, sig_c);
     const T delta = delta_lost ? T(0) : atan2(del_s, del_c);
     // a = sigma + delta, c' = sigma - delta (c = s c' for Tait-Bryan, c = c' proper).
@@ -173,10 +191,10 @@ mat3<T> active_matrix_from_euler(const euler_sequence& s, const vec3<T>& angles)
 /// a, c in (-pi, pi]; b in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper).
 /// At gimbal lock the third angle is 0. q = 0 and non-finite q are refused.
 template <class T>
-vec3<T> to_euler(const euler_sequence& s, const quat<T>& q) {
+vec3<T> to_euler(const euler_sequence& s, const quat<T>& q, euler_lock lock = euler_lock::detect) {
     detail::require_nonzero(q, "to_euler");
-    if (!s.extrinsic) return detail::intrinsic_angles(s, q, false);
-    const vec3<T> r = detail::intrinsic_angles(s.reversed(), q, true);
+    if (!s.extrinsic) return detail::intrinsic_angles(s, q, false, lock);
+    const vec3<T> r = detail::intrinsic_angles(s.reversed(), q, true, lock);
     return {r.z, r.y, r.x};
 }
 

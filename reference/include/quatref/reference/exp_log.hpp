@@ -72,17 +72,23 @@ quat<T> power(const quat<T>& q, const T& t) {
     return detail::named("power", [&] { return exp(scale(t, log(q))); });
 }
 
+/// Which arc slerp takes: `shorter` decides from the sign of a . b as
+/// computed; a caller that has decided that sign exactly (the vector
+/// generator, from the inputs in rationals) says `as_given` (a . b >= 0: b as
+/// it is) or `negated` (-b), so that a rounded 0 cannot flip the arc.
+enum class slerp_arc { shorter, as_given, negated };
+
 /// Spherical linear interpolation along the shorter arc:
 /// slerp(q0, q1, t) = q0 (.) (q0^-1 (.) q1')^t, q1' = +-q1 with q0.q1' >= 0.
 /// Inputs are normalised; t outside [0, 1] extrapolates along the same great
 /// circle. When q0.q1 = 0 both arcs are equally short and q1 itself is used
 /// (either answer is acceptable there).
 template <class T>
-quat<T> slerp(const quat<T>& q0, const quat<T>& q1, const T& t) {
+quat<T> slerp(const quat<T>& q0, const quat<T>& q1, const T& t, slerp_arc arc = slerp_arc::shorter) {
     return detail::named("slerp", [&] {
         const quat<T> a = normalize(q0);
         quat<T> b = normalize(q1);
-        if (dot4(a, b) < T(0)) b = negate(b);
+        if (arc == slerp_arc::negated || (arc == slerp_arc::shorter && dot4(a, b) < T(0))) b = negate(b);
         return hamilton(a, power(hamilton(conjugate(a), b), t));
     });
 }

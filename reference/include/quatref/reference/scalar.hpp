@@ -73,9 +73,13 @@ auto named(const char* op, F&& f) -> decltype(f()) {
 
 template <class T>
 bool is_finite(const T& x) {
-    using std::isfinite;
-    using boost::multiprecision::isfinite;
-    return isfinite(x);
+    if constexpr (std::numeric_limits<T>::is_specialized && std::numeric_limits<T>::is_exact) {
+        return true;  // an exact rational (the vector generator's) has no infinities
+    } else {
+        using std::isfinite;
+        using boost::multiprecision::isfinite;
+        return isfinite(x);
+    }
 }
 
 template <class T>
