@@ -56,6 +56,16 @@ quatref_add_test(subjects_test LABEL unit
 add_test(NAME vectors.drift COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vectors_drift_test.sh
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors.drift PROPERTIES LABELS vectors)
+# Every committed level-1 test recomputed by a route that shares no code with
+# the generator (exact rationals, surds, mpmath; vectors/README.md, "How the
+# values are certified"), and proof that it can fail. Label `recheck`: it
+# reads data files only, so .ci/run runs it once, not again per compiler.
+add_test(NAME vectors.recheck COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recheck_vectors.py
+  ${PROJECT_SOURCE_DIR}/vectors --jobs 2)
+add_test(NAME vectors.recheck_finds_false_digits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recheck_finds_false_digits.sh
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(vectors.recheck PROPERTIES LABELS "vectors;recheck" PROCESSORS 2)
+set_tests_properties(vectors.recheck_finds_false_digits PROPERTIES LABELS "vectors;recheck")
 quatref_add_test(vectors_check_test LABEL vectors
   SOURCES vectors_check_test.cpp LIBS quatref::subjects)
 target_compile_definitions(vectors_check_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
