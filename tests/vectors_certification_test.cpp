@@ -46,6 +46,10 @@ struct rat {
         mpq_init(v);
         mpq_set(v, o.v);
     }
+    rat& operator=(const rat& o) {
+        mpq_set(v, o.v);
+        return *this;
+    }
 };
 
 TEST(ExactRounding, TiesGoToEvenFromTheRationalItself) {
@@ -204,13 +208,78 @@ TEST(CertificationRegression, MatrixToEulerProperSequenceLockedAtPi) {
     }
 }
 
+// Class 1 in an irrational operation: from_euler_intrinsic_xyx a85641f63510cf0d
+// (binary32): with c = -a the x component is cos(b/2) sin((a + c)/2) = 0 exactly,
+// stored before as -1.85e-68 (both backends' sin(a/2) cos(c/2) + cos(a/2) sin(c/2)).
+TEST(CertificationRegression, FromEuler_a85641f63510cf0d_IsExactlyZeroInX) {
+    const convention_spec f32{"hamilton", "scalar_first", "active", "binary32"};
+    const evaluation ev = evaluate(case_of("from_euler_intrinsic_xyx", {{0x1.921fb6p+1, 1, -0x1.921fb6p+1}}, f32));
+    ASSERT_TRUE(ev.certified) << ev.why_not;
+    EXPECT_EQ(ev.answers[0].exact[0][1], "0");
+    EXPECT_EQ(ev.answers[0].rounded[0][1], 0.0);
+    // w = cos(b/2) cos((a + c)/2) = cos(1/2): 0.87758256189037271611628158260382965199164519...
+    EXPECT_EQ(ev.answers[0].exact[0][0], "8.7758256189037271611628158260382965199164520e-01");
+}
+
+// Class 2 again, binary32: matrix_to_euler_intrinsic_xyz 25b934f2842f2ba2, row x
+// and column z zero but M(0, 2) = -1, so b = -pi/2 exactly; stored before as
+// (0.3175, -pi/2, 2.8241) with the third angle not 0.
+TEST(CertificationRegression, MatrixToEuler_25b934f2842f2ba2_NearestRotationIsLocked) {
+    const convention_spec f32{"hamilton", "scalar_first", "active", "binary32"};
+    const double s = 0x1.2fb1eep-1, c = 0x1.9c3498p-1;
+    const evaluation ev = evaluate(case_of("matrix_to_euler_intrinsic_xyz", {{0, 0, -1, s, -c, 0, -c, -s, 0}}, f32));
+    ASSERT_TRUE(ev.certified) << ev.why_not;
+    EXPECT_EQ(ev.answers[0].exact[0][1], "-1.5707963267948966192313216916397514420985847e+00");
+    EXPECT_EQ(ev.answers[0].exact[0][2], "0");
+    EXPECT_TRUE(std::isinf(ev.scale));
+    // Rx(a) Ry(-pi/2) = [[0, 0, -1], [-sin a, cos a, 0], [cos a, sin a, 0]]: a = atan2(-s, -c)
+    // to the float rounding of the block.
+    EXPECT_NEAR(ev.answers[0].rounded[0][0], std::atan2(-s, -c), 1e-6);
+}
+
+// log 81f8865a7164f78f: ln|q| for q = (1, e1, e2, e3), |e| ~ 2^-62, is ln(1 + d)/2
+// with d = e1^2 + e2^2 + e3^2 ~ 1.9e-37; stored before with 20 of 44 digits wrong
+// (both backends rounded |q|^2 alike). Here the digits come from the series
+// d/2 - d^2/4 + d^3/6 - d^4/8 in exact rationals (the rest is below 1e-185).
+TEST(CertificationRegression, Log_81f8865a7164f78f_NearUnitNormHasEveryDigit) {
+    const double e1 = 0x1.13ec533f6ed33p-62, e2 = 0x1.fee3552821115p-63, e3 = -0x1.5b80ee3466002p-62;
+    rat d(0, 1);
+    for (double e : {e1, e2, e3}) {
+        rat x(0, 1), sq(0, 1);
+        mpq_set_d(x.v, e);
+        mpq_mul(sq.v, x.v, x.v);
+        d = d.plus(sq);
+    }
+    rat series(0, 1), power(1, 1);
+    for (long k = 1; k <= 4; ++k) {
+        rat term(0, 1);
+        mpq_mul(power.v, power.v, d.v);
+        mpq_set_si(term.v, k % 2 ? 1 : -1, static_cast<unsigned long>(2 * k));
+        mpq_mul(term.v, term.v, power.v);
+        series = series.plus(term);
+    }
+    const evaluation ev = evaluate(case_of("log", {{1, e1, e2, e3}}));
+    ASSERT_TRUE(ev.certified) << ev.why_not;
+    EXPECT_EQ(ev.answers[0].exact[0][0], exact::decimal_rational(series.v));
+    EXPECT_EQ(ev.answers[0].exact[0][0], "9.4039548065782990936123975938321725325701246e-38");
+}
+
 // exp b8e0d482119a5a21: e^(-1.7e142) (cos|v|, ...) is far below every
-// exponent range; the old files stored its exact value as "0". It is left out.
+// exponent range; the old files stored its exact value as "0". Its decimal is
+// written from log10 |x_i|; the expected digits are mpmath's (tests/recheck_ops.py
+// computes e^w with Python's unbounded exponents), the rounding a signed zero.
 TEST(CertificationRegression, Exp_b8e0d482119a5a21_UnderflowIsNotAnExactZero) {
     const evaluation ev = evaluate(
         case_of("exp", {{-0x1.1dae878139fb4p+474, 0x1.f0961976a9224p-292, -0x1.d26107ec911a1p+4, 0x1.3f54860437f9fp-924}}));
-    EXPECT_FALSE(ev.certified);
-    EXPECT_NE(ev.why_not.find("exponent range"), std::string::npos) << ev.why_not;
+    ASSERT_TRUE(ev.certified) << ev.why_not;
+    EXPECT_EQ(ev.answers[0].exact[0][0],
+              "-1.0625903269526936394681849577738064486096155e-2363985433028100867053169309321005407796458393836003306605"
+              "8397100970690789318908547874627340925326634440873387684568753439923207654175778995235");
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(ev.answers[0].rounded[0][i], 0.0);
+        EXPECT_NE(ev.answers[0].exact[0][i], "0");
+    }
+    EXPECT_TRUE(std::signbit(ev.answers[0].rounded[0][0])) << "a negative value rounds to -0";
 }
 
 // ---- exact facts ----------------------------------------------------------------

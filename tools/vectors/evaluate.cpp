@@ -332,6 +332,8 @@ T bound_scale(const test_case& c, std::size_t o, const std::vector<T>& x, const 
     return mag;  // norm, normalize, from_axis_angle, from_euler, from_rodrigues, to_mrp
 }
 
+inline const std::string below_range = "a nonzero result is below the multiprecision exponent range";
+
 struct rung_result {
     bool decided = false;       ///< every value certified at this rung
     bool inconsistent = false;  ///< the two precisions differ beyond their bounds
@@ -408,7 +410,7 @@ rung_result evaluate_rung(const test_case& c, const exact_facts& facts, evaluati
                 }
                 // Ziv: the enclosure vh -+ 2 bh (2: room for the rounding of the ends).
                 if (vh == H(0) && bh == H(0))  // a nonzero value (no fact says 0) flushed to 0
-                    return rr.why = "a nonzero result is below the multiprecision exponent range", rr;
+                    return rr.why = below_range, rr;
                 const H lo = vh - H(2) * bh, hi = vh + H(2) * bh;
                 const std::optional<double> d = exact::round_enclosure(lo.backend().data(), hi.backend().data(), single);
                 const std::optional<std::string> digits = exact::decimal_enclosure(lo.backend().data(), hi.backend().data());
@@ -444,6 +446,64 @@ bool decide_lock_by_enclosure(const test_case& c, exact_facts& facts) {
                                  : R(static_cast<std::size_t>(in.i), static_cast<std::size_t>(in.k));
     if (H(abs(H(H(1) - H(abs(corner))))) <= H(2) * bound(H(matrix_condition<H>(c)))) return false;
     facts.lock = euler_lock::none;
+    return true;
+}
+
+/// exp(a) = e^w u with u = exp([0, v]) = [cos|v|, sin|v| v/|v|], for a w so
+/// negative that e^w is below MPFR's exponent range (the rungs flush it to 0):
+/// each component is written from its decimal logarithm
+/// log10|x_i| = w / ln 10 + log10|u_i|, whose enclosure (at P bits, checked
+/// against p bits like any value) decides the decimal exponent and the 44
+/// digits; such a value rounds to a zero of its sign in every format.
+template <class L, class H>
+bool exp_below_range(const test_case& c, const exact_facts& facts, evaluation& ev) {
+    const auto& in = c.inputs[0];
+    const quat<L> ul = ref::exp(quat<L>{L(0), L(in[1]), L(in[2]), L(in[3])});
+    const quat<H> uh = ref::exp(quat<H>{H(0), H(in[1]), H(in[2]), H(in[3])});
+    const H bh = bound(H(H(1) + input_length<H>(c, 0, 1)));  // exp's S for u: |u| = 1
+    const L bl = bound(L(L(1) + input_length<L>(c, 0, 1)));
+    using std::floor;
+    using std::log;
+    using std::log10;
+    using std::pow;
+    answer a;
+    std::vector<double> rounded;
+    std::vector<std::string> exact;
+    for (std::size_t i = 0; i < 4; ++i) {
+        if (!facts.outputs.empty() && facts.outputs[0][i] == fact::zero) {
+            rounded.push_back(0.0);
+            exact.push_back("0");
+            continue;
+        }
+        const H x = component(uh, i);
+        if (H(abs(H(x - H(component(ul, i))))) > bh + H(bl) || H(abs(x)) <= H(2) * bh) return false;
+        // |w| / ln 10 at P bits is within K 2^-P |w| / ln 10; log10|u_i| within 2 bh / |u_i|.
+        const H lg = H(in[0]) / log(H(10)) + log10(H(abs(x)));
+        const H err = bound(H(abs(H(in[0])))) + H(4) * bh / H(abs(x));
+        const H lo = lg - err, hi = lg + err, e10 = floor(lo);
+        if (floor(hi) != e10) return false;
+        const H m_lo = pow(H(10), H(lo - e10)), m_hi = pow(H(10), H(hi - e10));
+        const std::optional<std::string> m = exact::decimal_enclosure(m_lo.backend().data(), m_hi.backend().data());
+        if (!m || m->substr(m->size() - 4) != "e+00") return false;
+        mpz_t z;
+        mpz_init(z);
+        mpfr_get_z(z, e10.backend().data(), MPFR_RNDN);  // an integer already
+        char* digits = mpz_get_str(nullptr, 10, z);
+        const std::string exponent(digits);
+        mpz_clear(z);
+        void (*release)(void*, std::size_t);
+        mp_get_memory_functions(nullptr, nullptr, &release);
+        release(digits, exponent.size() + 1);
+        const bool negative = x < H(0);
+        exact.push_back((negative ? "-" : "") + m->substr(0, m->size() - 4) + "e" + exponent);
+        rounded.push_back(negative ? -0.0 : 0.0);
+    }
+    a.rounded.push_back(std::move(rounded));
+    a.exact.push_back(std::move(exact));
+    ev = evaluation{};
+    ev.answers.push_back(std::move(a));
+    ev.scale = scale_in_format(H(0), c.conv.single());  // |exp a| = e^w: the floor
+    ev.precision_bits = std::numeric_limits<H>::digits;
     return true;
 }
 
@@ -498,6 +558,7 @@ evaluation evaluate(const test_case& c) {
     ev = evaluation{};
     const rung_result r2 = evaluate_rung<mid_real, high_real>(c, facts, ev);
     if (r2.decided) return ev;
+    if (c.op == "exp" && finite && r2.why == below_range && exp_below_range<mid_real, high_real>(c, facts, ev)) return ev;
     ev = evaluation{};
     ev.certified = false;
     ev.why_not = r2.why + " at " + std::to_string(std::numeric_limits<high_real>::digits) + " bits";
