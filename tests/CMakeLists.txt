@@ -58,14 +58,15 @@ add_test(NAME vectors.drift COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vectors_drift_te
 set_tests_properties(vectors.drift PROPERTIES LABELS vectors)
 # Every committed level-1 test recomputed by a route that shares no code with
 # the generator (exact rationals, surds, mpmath; vectors/README.md, "How the
-# values are certified"), and proof that it can fail. Label `recheck`: it
-# reads data files only, so .ci/run runs it once, not again per compiler.
+# values are certified"), and proof that it can fail. Label `data` (here and
+# on the schema and Gappa tests): it reads committed files only and runs no
+# code of ours, so .ci/run runs it once, not again per compiler.
 add_test(NAME vectors.recheck COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recheck_vectors.py
   ${PROJECT_SOURCE_DIR}/vectors --jobs 2)
 add_test(NAME vectors.recheck_finds_false_digits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recheck_finds_false_digits.sh
   ${PROJECT_SOURCE_DIR})
-set_tests_properties(vectors.recheck PROPERTIES LABELS "vectors;recheck" PROCESSORS 2)
-set_tests_properties(vectors.recheck_finds_false_digits PROPERTIES LABELS "vectors;recheck")
+set_tests_properties(vectors.recheck PROPERTIES LABELS "vectors;data" PROCESSORS 2)
+set_tests_properties(vectors.recheck_finds_false_digits PROPERTIES LABELS "vectors;data")
 quatref_add_test(vectors_check_test LABEL vectors
   SOURCES vectors_check_test.cpp LIBS quatref::subjects)
 target_compile_definitions(vectors_check_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -112,7 +113,7 @@ add_test(NAME cli.bad_input_is_refused_in_one_line
     ${CMAKE_CURRENT_BINARY_DIR}/bad_input_scratch)
 set_tests_properties(cli.bad_input_is_refused_in_one_line PROPERTIES LABELS cli)
 add_test(NAME vectors.schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vectors_schema_test.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(vectors.schema PROPERTIES LABELS vectors)
+set_tests_properties(vectors.schema PROPERTIES LABELS "vectors;data")
 add_test(NAME vectors.check_exec COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_exec_test.py
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_exec_scratch)
 set_tests_properties(vectors.check_exec PROPERTIES LABELS vectors TIMEOUT 300)
@@ -121,9 +122,9 @@ add_test(NAME vectors.gen_levels COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
 set_tests_properties(vectors.gen_levels PROPERTIES LABELS vectors)
 # The Gappa proofs of the polynomial budgets (vectors/proofs/).
 add_test(NAME vectors.gappa_proofs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gappa_proofs_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(vectors.gappa_proofs PROPERTIES LABELS vectors TIMEOUT 900)
+set_tests_properties(vectors.gappa_proofs PROPERTIES LABELS "vectors;data" TIMEOUT 900)
 add_test(NAME vectors.budgets_match_proofs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/budgets_match_proofs_test.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(vectors.budgets_match_proofs PROPERTIES LABELS vectors)
+set_tests_properties(vectors.budgets_match_proofs PROPERTIES LABELS "vectors;data")
 quatref_add_test(fast_edge_test LABEL unit SOURCES fast_edge_test.cpp LIBS quatref::fast)
 quatref_add_test(fast_batch_test LABEL unit SOURCES fast_batch_test.cpp fast_batch_rotation_test.cpp LIBS quatref::fast)
 # Batched propagation and its vector sin/cos against MPFR, the scalar loop and the golden vectors.
