@@ -420,6 +420,15 @@ rung_result evaluate_rung(const test_case& c, const exact_facts& facts, evaluati
                 r.push_back(*d);
                 e.push_back(*digits);
             }
+            // from_matrix's canonical sign (the first nonzero component positive) is
+            // taken by the reference from a rounded quaternion: where an exact zero
+            // comes first, a residue's sign could have flipped it. Written only
+            // when the first component not exactly 0 is certified positive.
+            if (c.op == "from_matrix") {
+                const auto first = std::find_if(e.begin(), e.end(), [](const std::string& x) { return x != "0"; });
+                if (first != e.end() && (*first)[0] == '-')
+                    return rr.why = "the canonical sign was taken from a residue", rr.inconsistent = true, rr;
+            }
             a.rounded.push_back(std::move(r));
             a.exact.push_back(std::move(e));
         }
