@@ -9,6 +9,8 @@
 // clang differ), so draws go into named variables or braced lists, whose
 // elements are evaluated in order.
 #include "cases.hpp"
+
+#include "exact_facts.hpp"
 #include "cases_support.hpp"
 
 #include <quatref/reference.hpp>
@@ -224,10 +226,10 @@ void infer_ambiguity(test_case& c) {
         !(c.inputs[0][1] == 0 && c.inputs[0][2] == 0 && c.inputs[0][3] == 0))
         c.ambiguity = "EitherAxisSignAtPi";
     if (c.op == "slerp") {
+        // a . b = 0 decided in exact rationals (exact_facts), never at a working precision.
         const auto &a = c.inputs[0], &b = c.inputs[1];
-        mp dot(0), na(0), nb(0);  // 201 bits: a product of doubles is exact in 106, four sum exactly unless 95 binades apart
-        for (int i = 0; i < 4; ++i) dot += mp(a[i]) * mp(b[i]), na += mp(a[i]) * mp(a[i]), nb += mp(b[i]) * mp(b[i]);
-        if (dot == 0 && na != 0 && nb != 0) c.ambiguity = "EitherArcAtOrthogonal";
+        const auto zero = [](const std::vector<double>& q) { return q[0] == 0 && q[1] == 0 && q[2] == 0 && q[3] == 0; };
+        if (!zero(a) && !zero(b) && facts_of(c).dot_sign == 0) c.ambiguity = "EitherArcAtOrthogonal";
     }
 }
 

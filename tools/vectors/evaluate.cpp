@@ -547,6 +547,13 @@ evaluation evaluate(const test_case& c) {
         return ev;
     }
     exact_facts facts = facts_of(c);
+    const auto nonzero = [](const std::vector<double>& q) { return q[0] != 0 || q[1] != 0 || q[2] != 0 || q[3] != 0; };
+    if (c.op == "slerp" && facts.dot_sign != 2 && nonzero(c.inputs[0]) && nonzero(c.inputs[1]) &&
+        (facts.dot_sign == 0) != (c.ambiguity == "EitherArcAtOrthogonal")) {
+        ev.certified = false;  // a hand-made case whose ambiguity contradicts the exact a . b
+        ev.why_not = "the arc ambiguity disagrees with the exact sign of a . b";
+        return ev;
+    }
     if (facts.lock_needs_enclosure && facts.det_sign > 0) {
         bool decided = false;
         try {
