@@ -29,6 +29,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -64,12 +65,30 @@ constexpr double kPi = std::numbers::pi;
 class Adapter : public ::testing::TestWithParam<std::string> {
 protected:
     void SetUp() override { s_ = make_builtin_subject(GetParam()); }
+    /// A test that checked nothing must say so: each test ends with finish(),
+    /// which skips (naming what the subject lacks) when no operation applied;
+    /// and a test that neither checked nor skipped fails here (a new test that
+    /// forgets finish(), or an expect() that stops comparing, cannot pass empty).
+    void TearDown() override {
+        if (checked_ == 0 && !IsSkipped())
+            ADD_FAILURE() << GetParam() << ": the test checked nothing and did not skip";
+    }
+    void finish() {
+        if (checked_ > 0) return;
+        std::string lacked;
+        int shown = 0;
+        for (const auto& op : lacked_)
+            if (shown++ < 3) lacked += (lacked.empty() ? "" : ", ") + op;
+        if (lacked_.size() > 3) lacked += ", ... (" + std::to_string(lacked_.size()) + " in all)";
+        GTEST_SKIP() << GetParam() << " has none of the operations this test checks: " << lacked;
+    }
     double unit() const { return GetParam() == "bullet-float" ? 0x1p-24 : 0x1p-53; }
 
     /// Calls op; returns false (the case does not apply) if the subject lacks it.
     bool call(const std::string& op, const values& in, values& out) {
         const call_result r = s_->call(op, in);
-        if (r.st == status::unsupported) return false;
+        if (r.st == status::unsupported) return lacked_.insert(op), false;
+        ++checked_;
         EXPECT_EQ(r.st, status::ok) << GetParam() << " " << op << ": " << r.message;
         out = r.outputs;
         return r.st == status::ok;
@@ -99,6 +118,8 @@ protected:
     }
 
     std::unique_ptr<subject> s_;
+    int checked_ = 0;             ///< operations called and compared
+    std::set<std::string> lacked_;  ///< operations the subject does not have
 };
 
 TEST_P(Adapter, ProductOfBasisQuaternionsIsExact) {
@@ -109,6 +130,7 @@ TEST_P(Adapter, ProductOfBasisQuaternionsIsExact) {
     expect("product", {{0, 0, 0, 1}, {0, 1, 0, 0}}, {{0, 0, 1, 0}}, 0);
     // (1 + 2i + 3j + 4k)(5 + 6i + 7j + 8k) = -60 + 12i + 30j + 24k: small integers, exact.
     expect("product", {{1, 2, 3, 4}, {5, 6, 7, 8}}, {{-60, 12, 30, 24}}, 0);
+    finish();
 }
 
 TEST_P(Adapter, AlgebraOnSmallIntegersIsExact) {
@@ -123,6 +145,7 @@ TEST_P(Adapter, AlgebraOnSmallIntegersIsExact) {
     expect("inverse", {{0.5, 0.5, -0.5, 0.5}}, {{0.5, -0.5, 0.5, -0.5}}, 0);
     expect("normalize", {{0, 0, 0, 2}}, {{0, 0, 0, 1}}, 0);
     expect("normalize", {{2, 0, 0, 0}}, {{1, 0, 0, 0}}, 0);
+    finish();
 }
 
 TEST_P(Adapter, QuarterTurnAboutZTakesXToY) {
@@ -134,6 +157,7 @@ TEST_P(Adapter, QuarterTurnAboutZTakesXToY) {
     // Row-major m[r][c]: the columns are the images of x, y, z.
     expect("to_matrix", {q}, {{0, -1, 0, 1, 0, 0, 0, 0, 1}}, tol);
     expect("from_matrix", {{0, -1, 0, 1, 0, 0, 0, 0, 1}}, {q}, tol, true);
+    finish();
 }
 
 TEST_P(Adapter, QuarterTurnAboutXRotatesYToZ) {
@@ -146,6 +170,7 @@ TEST_P(Adapter, QuarterTurnAboutXRotatesYToZ) {
     // A half turn about y, exact: (x, y, z) -> (-x, y, -z).
     expect("rotate", {{0, 0, 1, 0}, {1, 2, 3}}, {{-1, 2, -3}}, 0);
     expect("to_matrix", {{0, 0, 1, 0}}, {{-1, 0, 0, 0, 1, 0, 0, 0, -1}}, 0);
+    finish();
 }
 
 TEST_P(Adapter, AxisAngleAndRotationVectorOfAQuarterTurn) {
@@ -159,6 +184,7 @@ TEST_P(Adapter, AxisAngleAndRotationVectorOfAQuarterTurn) {
     expect("to_rotation_vector", {{kS, kS, 0, 0}}, {{kPi / 2, 0, 0}}, tol);
     // exp([0, (0, 0, pi/4)]) = [cos(pi/4), (0, 0, sin(pi/4))].
     expect("exp", {{0, 0, 0, kPi / 4}}, {q}, tol);
+    finish();
 }
 
 TEST_P(Adapter, SlerpHalfwayAndAngleBetween) {
@@ -167,6 +193,7 @@ TEST_P(Adapter, SlerpHalfwayAndAngleBetween) {
     expect("slerp", {one, q, {0.5}}, {{std::cos(kPi / 8), 0, 0, std::sin(kPi / 8)}}, tol, true);
     expect("angle_between", {one, q}, {{kPi / 2}}, tol);
     expect("angle_between", {{kS, kS, 0, 0}, {kS, 0, kS, 0}}, {{2 * std::acos(0.5)}}, tol);
+    finish();
 }
 
 // Euler angles: for every sequence an adapter answers, from_euler of a generic
@@ -177,6 +204,15 @@ TEST_P(Adapter, SlerpHalfwayAndAngleBetween) {
 TEST_P(Adapter, EulerAnglesOfAGenericRotation) {
     auto ref = make_builtin_subject("reference-double");
     const double tol = 64 * unit();
+    // to_euler: each returned angle within 64 U of the exact one (as above: a
+    // few ulps of atan2/asin of arguments whose condition is about 1 at this
+    // rotation, b = 0.5 far from lock); R_i(a + e) = R_i(a) R_i(e), so the three
+    // errors turn the rotation by at most their sum, 192 U; the reference's
+    // from_euler and product at double add their budgets, 40 u and 8 u
+    // (vectors/README.md): 192 U + 48 u, in radians. (The former check,
+    // 1 - |back . q| <= 64 U, grew with the square of the angle and accepted
+    // angles off by 2.4e-7 rad in double, 5.5e-3 rad in float.)
+    const double angle_tol = 192 * unit() + 48 * 0x1p-53;
     const std::vector<double> angles{0.3, 0.5, 0.7};
     int answered = 0;
     for (const auto& op : operations()) {
@@ -185,25 +221,34 @@ TEST_P(Adapter, EulerAnglesOfAGenericRotation) {
         if (GetParam().rfind("bullet", 0) == 0 && op.name == "to_euler_intrinsic_yxz") continue;  // bullet-geteuleryp-documented-yxz-computes-zyx
         const values q = ref->call("from_euler_" + seq, {angles}).outputs;
         if (op.name.rfind("from_", 0) == 0) {
-            if (s_->call(op.name, {angles}).st == status::unsupported) continue;
+            if (s_->call(op.name, {angles}).st == status::unsupported) {
+                lacked_.insert(op.name);
+                continue;
+            }
             ++answered;
             expect(op.name, {angles}, q, tol, true);
         } else {
             // to_euler takes q; matrix_to_euler takes q's active matrix.
             const bool from_matrix = op.name.rfind("matrix_", 0) == 0;
             const call_result r = s_->call(op.name, from_matrix ? ref->call("to_matrix", q).outputs : q);
-            if (r.st == status::unsupported) continue;
-            ++answered;
+            if (r.st == status::unsupported) {
+                lacked_.insert(op.name);
+                continue;
+            }
+            ++answered, ++checked_;
             ASSERT_EQ(r.st, status::ok) << op.name;
+            // The angle of the rotation between what the angles make and q:
+            // 2 atan2(|vec(conj(back) q)|, |scalar|) (the double cover folded).
             const values back = ref->call("from_euler_" + seq, r.outputs).outputs;
-            double d = 0;
-            for (int k = 0; k < 4; ++k) d += back[0][k] * q[0][k];
-            EXPECT_NEAR(std::fabs(d), 1, tol) << GetParam() << " " << op.name;
+            const values d = ref->call("product", {ref->call("conjugate", back).outputs[0], q[0]}).outputs;
+            const double angle = 2 * std::atan2(std::hypot(d[0][1], d[0][2], d[0][3]), std::fabs(d[0][0]));
+            EXPECT_LE(angle, angle_tol) << GetParam() << " " << op.name;
         }
     }
     if (GetParam() == "reference-double") {
         EXPECT_EQ(answered, 72);  // from_euler, to_euler and matrix_to_euler, 24 sequences each
     }
+    finish();
 }
 
 INSTANTIATE_TEST_SUITE_P(Subjects, Adapter, ::testing::ValuesIn(adapter_subjects()),
