@@ -497,12 +497,8 @@ bool exp_below_range(const test_case& c, const exact_facts& facts, evaluation& e
         mpz_t z;
         mpz_init(z);
         mpfr_get_z(z, e10.backend().data(), MPFR_RNDN);  // an integer already
-        char* digits = mpz_get_str(nullptr, 10, z);
-        const std::string exponent(digits);
+        const std::string exponent = exact::integer_text(z);
         mpz_clear(z);
-        void (*release)(void*, std::size_t);
-        mp_get_memory_functions(nullptr, nullptr, &release);
-        release(digits, exponent.size() + 1);
         const bool negative = x < H(0);
         exact.push_back((negative ? "-" : "") + m->substr(0, m->size() - 4) + "e" + exponent);
         rounded.push_back(negative ? -0.0 : 0.0);

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <memory>
 
 namespace quatref::vec::exact {
 
@@ -47,6 +46,16 @@ void round_scaled(mpz_t out, const mpz_t num, const mpz_t den, long k, const mpz
 }
 
 }  // namespace
+
+std::string integer_text(const mpz_t z) {
+    char* text = mpz_get_str(nullptr, 10, z);
+    std::string s(text);
+    // Freed by GMP's own deallocator (whatever allocator GMP was given), with its size.
+    void (*release)(void*, std::size_t) = nullptr;
+    mp_get_memory_functions(nullptr, nullptr, &release);
+    release(text, s.size() + 1);
+    return s;
+}
 
 double round_rational(const mpq_t q, bool single) {
     const int sign = mpq_sgn(q);
@@ -110,8 +119,7 @@ std::string decimal_rational(const mpq_t q) {
         mpz_tdiv_q_ui(m.v, m.v, 10);
         ++e10;
     }
-    std::unique_ptr<char, void (*)(void*)> text(mpz_get_str(nullptr, 10, m.v), std::free);
-    return scientific(sign < 0, text.get(), e10);
+    return scientific(sign < 0, integer_text(m.v), e10);
 }
 
 std::optional<double> round_enclosure(const mpfr_t lo, const mpfr_t hi, bool single) {

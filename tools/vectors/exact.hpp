@@ -23,6 +23,9 @@ namespace quatref::vec::exact {
 
 inline constexpr int decimal_digits = 44;  ///< significant digits of a stored exact value
 
+/// The decimal digits of an integer (GMP's mpz_get_str, freed as GMP says).
+std::string integer_text(const mpz_t z);
+
 /// The rational q correctly rounded (nearest, ties to even) to binary64 or,
 /// when `single`, to binary32 (held as the double it equals): one rounding,
 /// from q itself, with the format's subnormals; +-inf when q is beyond the
