@@ -188,9 +188,12 @@ TEST(CertificationRegression, MatrixToEuler_60eede7a7b62b859_NearestRotationIsLo
     EXPECT_EQ(a.rounded[0][1], 0x1.921fb54442d18p+0);  // pi/2
     EXPECT_EQ(a.exact[0][1], "1.5707963267948966192313216916397514420985847e+00");
     EXPECT_TRUE(std::isinf(ev.scale)) << "the angles' condition number is infinite at lock";
-    // Rz(a) Ry(pi/2) = [[0, -sin a, cos a], [0, cos a, sin a], [-1, 0, 0]]: a = atan2(-s, c)
-    // (the block is a rotation to 2^-53, so its polar factor's angle is that to ~1e-16).
-    EXPECT_NEAR(a.rounded[0][0], std::atan2(-s, c), 1e-15);
+    // Rz(a) Ry(pi/2) = [[0, -sin a, cos a], [0, cos a, sin a], [-1, 0, 0]], and M's block
+    // [[s, c], [c, -s]] has that form with (-sin a, cos a) = (s, c) scaled by 1/|(s, c)|, so
+    // its polar factor's angle is exactly atan2(-s, c). The stored value is its correct
+    // rounding (half an ulp), std::atan2 within 1 ulp (glibc): 1.5 ulps apart at most.
+    const double want = std::atan2(-s, c);
+    EXPECT_LE(std::fabs(a.rounded[0][0] - want), 1.5 * std::ldexp(1.0, std::ilogb(want) - 52));
 }
 
 // Class 2 again, for a proper sequence and binary32: intrinsic zxz with row and
@@ -232,9 +235,12 @@ TEST(CertificationRegression, MatrixToEuler_25b934f2842f2ba2_NearestRotationIsLo
     EXPECT_EQ(ev.answers[0].exact[0][1], "-1.5707963267948966192313216916397514420985847e+00");
     EXPECT_EQ(ev.answers[0].exact[0][2], "0");
     EXPECT_TRUE(std::isinf(ev.scale));
-    // Rx(a) Ry(-pi/2) = [[0, 0, -1], [-sin a, cos a, 0], [cos a, sin a, 0]]: a = atan2(-s, -c)
-    // to the float rounding of the block.
-    EXPECT_NEAR(ev.answers[0].rounded[0][0], std::atan2(-s, -c), 1e-6);
+    // Rx(a) Ry(-pi/2) = [[0, 0, -1], [-sin a, cos a, 0], [cos a, sin a, 0]], and M's block
+    // [[s, -c], [-c, -s]] has that form with (sin a, cos a) proportional to (-s, -c): the
+    // exact a is atan2(-s, -c). Stored rounded to float (half a float ulp), std::atan2
+    // within 1 double ulp: one float ulp bounds the difference.
+    const double want = std::atan2(-s, -c);
+    EXPECT_LE(std::fabs(ev.answers[0].rounded[0][0] - want), std::ldexp(1.0, std::ilogb(want) - 23));
 }
 
 // log 81f8865a7164f78f: ln|q| for q = (1, e1, e2, e3), |e| ~ 2^-62, is ln(1 + d)/2

@@ -138,6 +138,12 @@ std::vector<outputs<T>> compute(const test_case& c, T& scale, const exact_facts&
         if (op == "norm") return single({norm(q_of<T>(in[0]))});
         if (op == "normalize") return single(fl(normalize(q_of<T>(in[0]))));
         if (op == "from_axis_angle") return single(fl(from_axis_angle(v_of<T>(in[0]), T(in[1][0]))));
+        // A half turn's axis (rotation vector, MRP) is acceptable with either sign.
+        auto either_sign = [&](const vec3<T>& v) {
+            std::vector<outputs<T>> out = {{fl(v)}};
+            if (c.ambiguity == "EitherAxisSignAtPi") out.push_back({fl(-v)});
+            return out;
+        };
         if (op == "to_axis_angle") {
             const axis_angle<T> aa = to_axis_angle(q_of<T>(in[0]));
             std::vector<outputs<T>> r = {{fl(aa.axis), {aa.angle}}};
@@ -164,12 +170,7 @@ std::vector<outputs<T>> compute(const test_case& c, T& scale, const exact_facts&
             return single(fl(r));
         }
         if (op == "from_rotation_vector") return single(fl(from_rotation_vector(v_of<T>(in[0]))));
-        if (op == "to_rotation_vector") {
-            const vec3<T> r = to_rotation_vector(q_of<T>(in[0]));
-            std::vector<outputs<T>> out = {{fl(r)}};
-            if (c.ambiguity == "EitherAxisSignAtPi") out.push_back({fl(-r)});
-            return out;
-        }
+        if (op == "to_rotation_vector") return either_sign(to_rotation_vector(q_of<T>(in[0])));
         if (op == "slerp") {
             const quat<T> a = q_of<T>(in[0]), b = q_of<T>(in[1]);
             const T t(in[2][0]);
@@ -203,12 +204,7 @@ std::vector<outputs<T>> compute(const test_case& c, T& scale, const exact_facts&
             return single(fl(e));
         }
         if (op == "from_rodrigues") return single(fl(from_rodrigues(v_of<T>(in[0]))));
-        if (op == "to_mrp") {
-            const vec3<T> p = to_mrp(q_of<T>(in[0]));
-            std::vector<outputs<T>> out = {{fl(p)}};
-            if (c.ambiguity == "EitherAxisSignAtPi") out.push_back({fl(-p)});
-            return out;
-        }
+        if (op == "to_mrp") return either_sign(to_mrp(q_of<T>(in[0])));
     }
     throw std::invalid_argument("evaluate: no reference for operation " + op);
 }
@@ -267,10 +263,13 @@ bool evaluate_exactly(const test_case& c, evaluation& ev) {
         ev.answers.push_back(std::move(a));
     }
     // The scale needs square roots: from the MPFR evaluation (it is the
-    // metric's yardstick, not a certified value).
-    mid_real s;
-    compute<mid_real>(c, s, none);
-    ev.scale = scale_in_format(s, single);
+    // metric's yardstick, not a certified value), and only where the metric
+    // has one (the file carries no scale for the ulp and rotation metrics).
+    if (const metric m = operation(c.op).m; m == metric::normwise || m == metric::euler) {
+        mid_real s;
+        compute<mid_real>(c, s, none);
+        ev.scale = scale_in_format(s, single);
+    }
     ev.precision_bits = 0;
     return true;
 }
@@ -336,7 +335,6 @@ inline const std::string below_range = "a nonzero result is below the multipreci
 
 struct rung_result {
     bool decided = false;       ///< every value certified at this rung
-    bool inconsistent = false;  ///< the two precisions differ beyond their bounds
     std::string why;
 };
 
@@ -363,7 +361,7 @@ rung_result evaluate_rung(const test_case& c, const exact_facts& facts, evaluati
         invalid_h = true;
         reason = e.what();
     }
-    if (invalid_l != invalid_h) return rr.why = "the two precisions disagree on validity", rr.inconsistent = true, rr;
+    if (invalid_l != invalid_h) return rr.why = "the two precisions disagree on validity", rr;
     // A matrix's validity is its determinant's sign, decided exactly.
     if (facts.det_sign != 2 && (facts.det_sign > 0) == invalid_h)
         return rr.why = "the validity differs from the exact determinant's sign", rr;
@@ -373,7 +371,7 @@ rung_result evaluate_rung(const test_case& c, const exact_facts& facts, evaluati
         rr.decided = true;
         return rr;
     }
-    if (xl.size() != xh.size()) return rr.why = "the two precisions disagree on the number of answers", rr.inconsistent = true, rr;
+    if (xl.size() != xh.size()) return rr.why = "the two precisions disagree on the number of answers", rr;
     const bool single = c.conv.single();
     std::vector<answer> answers;
     for (std::size_t k = 0; k < xh.size(); ++k) {
@@ -395,7 +393,7 @@ rung_result evaluate_rung(const test_case& c, const exact_facts& facts, evaluati
                 if (f == fact::zero) {
                     // Exactly 0 (exact_facts); both evaluations must be within their bounds of it.
                     if (H(abs(vh)) > bh || L(abs(vl)) > bl)
-                        return rr.why = "an exact zero is computed beyond the error bound", rr.inconsistent = true, rr;
+                        return rr.why = "an exact zero is computed beyond the error bound", rr;
                     r.push_back(0.0);
                     e.push_back("0");
                     continue;
@@ -403,10 +401,10 @@ rung_result evaluate_rung(const test_case& c, const exact_facts& facts, evaluati
                 if (f == fact::plus_pi) {
                     // Exactly pi, the closed end of (-pi, pi]: a rounded -pi is the same angle.
                     if (H(abs(H(abs(vh)) - pi<H>())) > bh || L(abs(L(abs(vl)) - pi<L>())) > bl)
-                        return rr.why = "an exact pi is computed beyond the error bound", rr.inconsistent = true, rr;
+                        return rr.why = "an exact pi is computed beyond the error bound", rr;
                     vh = pi<H>();
                 } else if (H(abs(H(vh - H(vl)))) > bh + H(bl)) {
-                    return rr.why = "the two precisions differ by more than their error bounds", rr.inconsistent = true, rr;
+                    return rr.why = "the two precisions differ by more than their error bounds", rr;
                 }
                 // Ziv: the enclosure vh -+ 2 bh (2: room for the rounding of the ends).
                 if (vh == H(0) && bh == H(0))  // a nonzero value (no fact says 0) flushed to 0
@@ -427,7 +425,7 @@ rung_result evaluate_rung(const test_case& c, const exact_facts& facts, evaluati
             if (c.op == "from_matrix") {
                 const auto first = std::find_if(e.begin(), e.end(), [](const std::string& x) { return x != "0"; });
                 if (first != e.end() && (*first)[0] == '-')
-                    return rr.why = "the canonical sign was taken from a residue", rr.inconsistent = true, rr;
+                    return rr.why = "the canonical sign was taken from a residue", rr;
             }
             a.rounded.push_back(std::move(r));
             a.exact.push_back(std::move(e));

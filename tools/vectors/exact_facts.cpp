@@ -82,6 +82,7 @@ exact_facts euler_facts(const euler_sequence& s, const quat<rational>& q) {
 // ---- matrices ------------------------------------------------------------------
 
 rational det3(const mat3<rational>& m) { return determinant(m); }
+int sign_of(const rational& x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
 
 bool exactly_rotation(const mat3<rational>& m) { return transpose(m) * m == identity3<rational>() && det3(m) == 1; }
 
@@ -126,7 +127,7 @@ int locked_corner(const mat3<rational>& M, int r, int k) {
 
 exact_facts matrix_euler_facts(const euler_sequence& s, const mat3<rational>& M) {
     exact_facts f;
-    f.det_sign = det3(M) > 0 ? 1 : (det3(M) < 0 ? -1 : 0);
+    f.det_sign = sign_of(det3(M));
     if (f.det_sign <= 0) return f;
     if (exactly_rotation(M)) {  // R = M: every fact of to_euler on its rational quaternion direction
         exact_facts e = euler_facts(s, rational_direction(M));
@@ -158,7 +159,7 @@ bool positive_definite(const mat3<rational>& M) {
 
 exact_facts from_matrix_facts(const mat3<rational>& M, bool passive) {
     exact_facts f;
-    f.det_sign = det3(M) > 0 ? 1 : (det3(M) < 0 ? -1 : 0);
+    f.det_sign = sign_of(det3(M));
     if (f.det_sign <= 0) return f;
     if (exactly_rotation(M)) {
         const quat<rational> d = rational_direction(passive ? transpose(M) : M);
@@ -312,7 +313,7 @@ exact_facts facts_of(const test_case& c) {
         // such a zero is left undecided).
         const quat<rational> a = q_of(in[0]), b = q_of(in[1]);
         const rational d = dot4(a, b);
-        f.dot_sign = d > 0 ? 1 : (d < 0 ? -1 : 0);
+        f.dot_sign = sign_of(d);
         const quat<rational> D = hamilton(conjugate(a), b);
         const quat<rational> turn = hamilton(a, quat<rational>::pure(D.vec()));
         std::vector<fact> z;
