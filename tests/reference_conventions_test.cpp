@@ -75,10 +75,18 @@ TEST(Conventions, ActiveMatrixIsSandwichAndPassiveIsItsTranspose) {
 TEST(Conventions, AxisAngleIsRightHandedActive) {
     const quat<M> q = from_axis_angle(vec3<M>{M(0), M(0), M(1)}, pi<M>() / M(2));
     const vec3<M> x{M(1), M(0), M(0)};
-    // cos/sin of pi/4 and the two products carry < 16 u each (VERIFICATION.md).
-    EXPECT_LT(max_abs_diff(rotate(q, x), vec3<M>{M(0), M(1), M(0)}), M(16) * u);
-    EXPECT_LT(max_abs_diff(rotate_passive(q, x), vec3<M>{M(0), M(-1), M(0)}), M(16) * u);
-    EXPECT_LT(max_abs_diff(active_matrix(q) * x, vec3<M>{M(0), M(1), M(0)}), M(16) * u);
+    // q = (c, 0, 0, s), c and s correctly rounded cos and sin of fl(pi/2)/2 (within
+    // u/2 of pi/4; each within u/2): the pair's angle phi is within u/2 + 0.71u of
+    // pi/4, so cos 2 phi within 2.42u of 0 and sin 2 phi = 1 - O(u^2). rotate: t = q (.)
+    // [0, x] = (0, c, s, 0) exactly; q^-1's two divisions (their n2 is a common factor)
+    // turn it by <= u; the x component c (c/n2) + s (-s/n2) is two products of size 1/2
+    // (u each) and a cancelling sum: <= 2.42u + u + 2u; y two terms 4u relative and the
+    // sum: 5u; z exactly 0. rotate_passive = rotate(q^-1): q^-1 itself turned by u more
+    // (2u of rotation): 7.42u. The matrix column ((c^2 - s^2), 2cs)/n2: 3.5u and 5u.
+    // Bound 8u.
+    EXPECT_LT(max_abs_diff(rotate(q, x), vec3<M>{M(0), M(1), M(0)}), M(8) * u);
+    EXPECT_LT(max_abs_diff(rotate_passive(q, x), vec3<M>{M(0), M(-1), M(0)}), M(8) * u);
+    EXPECT_LT(max_abs_diff(active_matrix(q) * x, vec3<M>{M(0), M(1), M(0)}), M(8) * u);
 }
 
 // §6: composition "first p, then q" in each of the four product/sense pairs.
@@ -181,9 +189,13 @@ TEST(Conventions, KinematicsIsHalfQTimesBodyRate) {
 
 // §9: q(t) = q0 (.) exp([0, w t / 2]) solves q' = 1/2 q (.) [0, w]: central
 // difference of the closed form at t = 0 against eq. 25. With h = 2^-70 the
-// truncation error is |q'''| h^2 / 6 <= (|w|/2)^3 |q| h^2 / 6 < 1e-42 and the
-// rounding error 2 * 16 u |q| / (2h) < 1e-38 (16 u per evaluation,
-// VERIFICATION.md); the bound 1e-36 covers both with margin.
+// truncation error is |q'''| h^2 / 6 <= (|w|/2)^3 |q| h^2 / 6 < 2e-43 (|w| < sqrt3,
+// |q| < 2). Rounding: exp([0, +-h w/2]) has the same c = cos(h|w|/2) in both (|-h w| =
+// |h w|), so the products c q_i are the same doubles in plus and minus; what differs
+// are the three roundings of each component's sum (<= u |q_i| < u each, the other
+// terms being 2^-70 small) and the roundings of those small terms (2^-270): the
+// difference within 6u per component, 3u / h = 1.1e-39 after dividing by 2h (exact,
+// a power of two); eq. 25's own rounding is 2^-200 |q||w|. Bound 3u/h + 2e-43.
 TEST(Conventions, ClosedFormSolvesTheKinematics) {
     splitmix64 g(quatref::test::test_seed());
     const M h = M(1) / pow(M(2), 70);
@@ -195,7 +207,7 @@ TEST(Conventions, ClosedFormSolvesTheKinematics) {
         const quat<M> fd = scale(M(1) / (M(2) * h), subtract(plus, minus));
         const quat<M> d = derivative_eq25(q, w);
         for (std::size_t i = 0; i < 4; ++i)
-            ASSERT_LT(abs(component(fd, i) - component(d, i)), M("1e-36")) << "component " << i;
+            ASSERT_LT(abs(component(fd, i) - component(d, i)), M(3) * u / h + M("2e-43")) << "component " << i;
     }
 }
 

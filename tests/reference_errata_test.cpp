@@ -610,10 +610,12 @@ TEST(Errata, Eq13PrintedCosineFailsForRealAngles) {
     // product (5 u), at most 4 more products and 2 sums per component: <= 15 u.
     // hamilton(from_axis_angle, from_axis_angle): the 4 sin/cos, |axis|
     // (sqrt of a 5-operation dot, <= 4 u), a division and 3 scalings (<= 5 u),
-    // then eq. 5 (<= 6 u per component): <= 20 u. The two differ by <= 35 u;
-    // the tolerance 64 eps = 128 u leaves a margin of more than 3.
-    const R eps = std::numeric_limits<R>::epsilon();
-    const R tol = R(64) * eps;
+    // then eq. 5 (<= 6 u per component): <= 20 u. The two differ by <= 35 u.
+    // The printed cosine's residual below: ca cb - sa sb (2u), want.w (20u) and
+    // sa sb (1 - l.m) (the dot 5u, the difference and two products 3u): <= 30u.
+    // Tolerance 35u.
+    const R u = std::numeric_limits<R>::epsilon() / R(2);
+    const R tol = R(35) * u;
     const R pi_r = pi<R>();
     splitmix64 g(quatref::test::test_seed());
     int done = 0;
@@ -827,9 +829,8 @@ TEST(DocumentCorrect, Sec34RotationByTwoPiNegatesTheQuaternion) {
     // Tolerance: psi + 2 pi is rounded once (abs. error <= 4 pi u < 13 u), so the
     // half angle is off by < 7 u; cos/sin add 1 u each, the axis normalisation
     // and scaling inside from_axis_angle < 8 u: < 16 u per component in total.
-    // 16 eps = 32 u.
-    const R eps = std::numeric_limits<R>::epsilon();
-    const R tol = R(16) * eps;
+    const R u = std::numeric_limits<R>::epsilon() / R(2);
+    const R tol = R(16) * u;
     const R two_pi = R(2) * pi<R>();
     splitmix64 g(quatref::test::test_seed());
     for (int t = 0; t < 10; ++t) {
@@ -1095,10 +1096,9 @@ TEST(Errata, Eq26PrintedMatrixMissesTheConstantRateSolution) {
     // to a unit q (sum |q_j| <= 2) doubles that and adds 7 u: <= 220 u. The
     // closed forms (transition_matrix, the scalar-last matrix, q (.) exp) use
     // |w| (<= 4 u), |w| dt / 2 (<= 6 u), one sin and cos, psi (<= 8 u) and a
-    // 4-term product (<= 2 * 8 u + 7 u): <= 30 u. In total <= 250 u; the
-    // tolerance is 256 eps = 512 u, a factor 2 over the bound.
-    const R eps = std::numeric_limits<R>::epsilon();
-    const R tol = R(256) * eps;
+    // 4-term product (<= 2 * 8 u + 7 u): <= 30 u. In total <= 250 u.
+    const R u = std::numeric_limits<R>::epsilon() / R(2);
+    const R tol = R(250) * u;
     splitmix64 g(quatref::test::test_seed());
     int done = 0;
     while (done < 12) {
@@ -1168,8 +1168,16 @@ TEST(DocumentCorrect, Sec5ThreeParameterSetsAreSingularTheQuaternionKinematicsIs
     const T h = pi<T>() / T(2), a = T(1) / T(3), c = T(-2) / T(7);
     for (const T& t : {T(1), T(-3) / T(2), T(5)}) {
         const quat<T> q1 = from_euler(zyx, vec3<T>{a, h, c}), q2 = from_euler(zyx, vec3<T>{a + t, h, c + t});
-        // 201-bit rounding of pi/2 only: the two differ by O(eps), not O(t).
-        EXPECT_LE(angle_between(q1, q2), T(64) * eps) << "t = " << t;
+        // 201-bit rounding of pi/2 only: the two differ by O(eps), not O(t). In u =
+        // eps/2 (MPFR, correctly rounded): each from_euler turns its rotation by <= 10.7u
+        // (each (cos, sin) pair u, the first product's single products 2u, the second's
+        // two-term sums 2 sqrt2 u normwise, 5.7u); a + t and c + t are rounded (|.| < 8:
+        // 4u each, as much of rotation); at b = fl(pi/2), pi/2 - b <= u, the family
+        // (a + t, b, c + t) is no longer one rotation but turns by <= 2 |sin(t/2)| u <= 2u;
+        // angle_between of two nearly equal rotations: the vector part of p* (.) q, which
+        // cancels, within 4u per component, doubled by 2 atan2: 16u. 2 x 10.7 + 8 + 2 +
+        // 16 < 48u.
+        EXPECT_LE(angle_between(q1, q2), T(24) * eps) << "t = " << t;
     }
     EXPECT_TRUE(at_gimbal_lock(zyx, quat<T>{T(1), T(0), T(1), T(0)}));
     // Rodrigues parameters: none for a half turn; |g| = tan(psi/2) grows without bound.

@@ -144,8 +144,23 @@ T max_abs_diff(const Q& a, const Q& b) {
         if (abs_t(d) > m) m = abs_t(d);
     return m;
 }
-/// 10^-50: far above the 60-digit working precision, far below any real error.
-const T kTight = T(1) / boost::multiprecision::pow(T(10), 50);
+/// The residuals of an accepted matrix below, first order in u = 2^-201 (every
+/// MPFR operation correctly rounded). The matrices have entries <= 1000 and
+/// singular values within a factor 3 of each other. nearest_rotation ends with
+/// one Newton step from an X within 2^-100 of its orthogonal polar factor, so it
+/// returns that factor to the step's own roundings (cofactors, the division by
+/// det, the average: <= 8u per entry); the earlier steps' roundings move the
+/// polar factor of X by at most 8u per entry times the condition (<= 3) each, at
+/// most 12 steps from these inputs (quadratic convergence): near is within
+/// 8u + 288u < 2^9 u per entry of the exact polar factor. Residuals of near alone
+/// (near^T near - I, det - 1) and of the quaternion (Shepperd within 256u of a
+/// matrix's quaternion per VERIFICATION.md, scaled by 2^9 / 60: < 2^12 u; |q|^2 - 1,
+/// R(q) - near, the passive route) are sums of at most three products of entries
+/// <= 1 carrying those errors: < 2^15 u. near^T m - (near^T m)^T multiplies near's
+/// 2^9 u by rows of m (3 entries <= 1000): < 2 x 3 x 1000 x 2^9 u < 2^22 u, plus the
+/// product's own roundings (3u x 3000). The largest, < 2^22 u + 2^14 u, is bounded
+/// by kTight = 2^23 u = 2.6e-54; a wrong result is off by O(1).
+const T kTight = boost::multiprecision::pow(T(2), 23) * (std::numeric_limits<T>::epsilon() / 2);
 
 bool is_nan(const T& x) { return static_cast<bool>((boost::multiprecision::isnan)(x)); }
 bool is_inf(const T& x) { return static_cast<bool>((boost::multiprecision::isinf)(x)); }
@@ -425,7 +440,12 @@ TEST(ReferenceErrors, ProperNonOrthogonalMatrixIsAccepted) {
     M3 perturbation = mi({{{3, -1, 4}, {1, -5, 9}, {2, 6, -5}}});
     const T eps = num(1, 10000);
     const Q q = check_accepted(r + eps * perturbation);
-    EXPECT_LT(max_abs_diff(q, kGenericQ), num(1, 100));
+    // ||eps P||_F = 1.41e-3 moves the polar factor by at most 2 ||eps P||_F / (1 +
+    // sigma_min(r + eps P)) < 1.41e-3 in Frobenius norm (the perturbation bound of the
+    // orthogonal polar factor), i.e. the rotation by at most 1.41e-3 / sqrt2 = 1.0e-3
+    // rad, and the canonical unit quaternion by at most half that per component:
+    // 5.0e-4, bound 1/2000.
+    EXPECT_LT(max_abs_diff(q, kGenericQ), num(1, 2000));
     EXPECT_GT(max_abs_diff(q, kGenericQ), kTight) << "the perturbation was ignored";
     // Clearly non-orthogonal but proper (det = 3 > 0): a shear and a stretch.
     check_accepted(mi({{{2, 1, 0}, {1, 2, 0}, {0, 0, 1}}}));

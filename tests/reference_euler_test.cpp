@@ -112,7 +112,26 @@ TEST(Euler, QuaternionRouteAgreesWithMatrixRoute) {
             ASSERT_LE(max_abs_diff(rq, rm), 256 * u) << name_of(s) << " " << a;
             // Angles of that matrix, by entries and by the quaternion route
             // (both at least 1/4 away from lock in the sense of the draw).
-            ASSERT_LE(max_abs_diff(euler_from_matrix_entries(s, rm), a), 1024 * u) << name_of(s) << " " << a;
+            // By entries: rm's entries within 64u of R(a) (above); a and c are atan2s
+            // of entry pairs of radius |cos b| (Tait-Bryan) or |sin b| (proper) >= 1/4,
+            // turned by at most 64 sqrt2 u / (1/4) = 362u, plus atan2's kappa u: 366u;
+            // b an atan2 of radius 1 (an entry, and hypot of two: 64 sqrt2 u + 3u):
+            // < 120u. Bound 384u.
+            ASSERT_LE(max_abs_diff(euler_from_matrix_entries(s, rm), a), 384 * u) << name_of(s) << " " << a;
+            // By the quaternion route (polar factor, Shepperd, to_euler): the
+            // Euler angles move with the rotation by at most |db| <= t and |da|, |dc|
+            // <= sqrt2 t / distance <= 4 sqrt2 t (distance |cos b| or |sin b| >= 1/4;
+            // the Euler-rate equations) for a rotation error t. t: rm's exact polar
+            // factor is turned from R(a) by at most ||E||_F / sqrt2 (first order:
+            // the skew part of R^T E), E entries within 21u (kappa u per elementary
+            // entry; each entry of ra rb a single product, of (ra rb) rc a two-term
+            // sum: 9u sqrt2 + 4u sqrt2 + 2u), 3 x 21u / sqrt2 = 45u; the polar steps'
+            // roundings (<= 24u per entry, VERIFICATION.md) 3 x 24u / sqrt2 = 51u;
+            // Shepperd's and the normalisation's roundings on an orthogonal matrix
+            // (pivot sum and sqrt 5u, quotients 3u: 8u per component, 16u of
+            // rotation): t <= 112u, angles <= 634u; to_euler's own roundings on the
+            // rounded q (each atan2 3u / (1/8) + kappa u, two of them in a): 56u.
+            // 690u; bound 1024u.
             ASSERT_LE(max_abs_diff(euler_from_active_matrix(s, rm), a), 1024 * u) << name_of(s) << " " << a;
         }
     }
@@ -234,7 +253,13 @@ TEST(Euler, GimbalLockSetsTheThirdAngleToZero) {
             }
             // Continuity along the locked set: (x, y) = (cos t, sin t) turns
             // the first angle by 2t (or -2t); it stays within the bound of the
-            // continuous function wrap(+-2 t + const).
+            // continuous function wrap(+-2 t + const). Per angle: t = pi n / 64
+            // within 3u pi of exact (pi, the product, the quotient; 19u on 2t);
+            // (cos t, sin t) within kappa u each, a pair of radius 1 turned by
+            // sqrt2 kappa u, atan2's kappa u: sigma within 9.7u, 2 sigma (exact
+            // doubling) 19.4u; the wrap by fl(2 pi) (6.3u) and its rounding (4u): 49u.
+            // A step: two angles 98u, the difference and 2 pi - step roundings (4u +
+            // 8u), pi/32 (u): < 112u. Bound 128u.
             M prev(0);
             for (int n = 0; n <= 64; ++n) {
                 const M t = pi<M>() * M(n) / M(64);
@@ -244,7 +269,7 @@ TEST(Euler, GimbalLockSetsTheThirdAngleToZero) {
                 if (n > 0) {
                     M step = abs_diff(e.x, prev);
                     if (step > pi<M>()) step = M(2) * pi<M>() - step;  // across the wrap at pi
-                    ASSERT_LE(abs_diff(step, pi<M>() / M(32)), 1024 * u) << name_of(s) << " t = " << t;
+                    ASSERT_LE(abs_diff(step, pi<M>() / M(32)), 128 * u) << name_of(s) << " t = " << t;
                 }
                 prev = e.x;
             }
@@ -287,7 +312,12 @@ TEST(Euler, AnglesAreInTheCanonicalRanges) {
 
 // The 24 rotations of the cube group (quaternions with components in
 // {0, +-1} up to scale) have angles that are multiples of pi/2 in every
-// sequence, to within the atan2 sums' rounding (a few u x pi).
+// sequence, to within the atan2 sums' rounding (a few u x pi): the sums of
+// integers are exact, each atan2 of them (a multiple of pi/4) correctly rounded
+// by MPFR (half an ulp of a value <= pi: 2u); a = sigma + delta 4u and its
+// rounding (<= 2 pi: 4u); the wrap by fl(2 pi) 4u plus its rounding 2u: 14u;
+// the comparison's k fl(pi)/2 (|k| <= 2) 2u: 16u (b less: 2 atan2 of square
+// roots, 6u). And the rotation of those angles within the round trip's 128u.
 TEST(Euler, CubeGroupGivesMultiplesOfHalfPi) {
     std::vector<quat<M>> cube;
     for (int w = -1; w <= 1; ++w)

@@ -111,9 +111,10 @@ TEST(Parameters, KinematicsIsTheChainRuleExactly) {
 // (CONVENTIONS.md §9), by central differences with h = 2^-80 in MPFR.
 // Truncation: h^2/6 |x'''|. Along the path every derivative of q is at most
 // (|w|/2)^k <= 1 per component (|w| <= sqrt3), and g = v / q0 is kept where
-// |g| <= 8, i.e. q0 >= 1/sqrt65 > 1/8: the third derivative of v / q0 is a
-// sum of at most 8 terms each <= 1/q0^4 < 2^12, so |g'''| < 2^15 and the
-// truncation < 2^-160 2^15 = 2^-145 (p = v/(1 + q0) is milder). Rounding:
+// |g| <= 8, i.e. q0 >= 1/sqrt65 > 1/8: the third derivative of v / q0 is, by
+// Leibniz's rule, a sum of terms whose coefficients add to 1 + 3 + 3 x 3 + 13 = 26,
+// each <= 1/q0^4 < 2^12, so |g'''| < 26 2^12 < 2^17 and the truncation
+// < 2^-160 2^17 / 6 < 2^-145 (p = v/(1 + q0), 1 + q0 >= 1, is milder). Rounding:
 // each evaluation of g within a few hundred u = 2^-201 of |g| <= 8, i.e.
 // < 2^-189 absolutely, divided by 2h: < 2^-110. Bound 2^-100.
 TEST(Parameters, RatesMatchTheClosedFormByCentralDifferences) {

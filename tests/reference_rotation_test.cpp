@@ -55,8 +55,11 @@ TEST(ReferenceSlerp, TakesTheShorterArc) {
         const M theta = angle_between(q0, q1);
         ASSERT_LT(abs(angle_between(q0, mid) - theta / M(2)), M(256) * u);
         ASSERT_LT(abs(angle_between(mid, q1) - theta / M(2)), M(256) * u);
-        // slerp(q0, -q1) is the same path: q1 and -q1 are one rotation.
-        ASSERT_LT(up_to_sign(slerp(q0, negate(q1), M(1) / M(3)), slerp(q0, q1, M(1) / M(3))), M(192) * u);
+        // slerp(q0, -q1) is the same path: q1 and -q1 are one rotation. Bitwise:
+        // normalize(-q1) = -normalize(q1) and the dot product changes sign exactly
+        // (negation is exact), so both calls take the same b and compute the same
+        // operations (unless a . b = 0 exactly, which random inputs do not meet).
+        ASSERT_EQ(up_to_sign(slerp(q0, negate(q1), M(1) / M(3)), slerp(q0, q1, M(1) / M(3))), M(0));
     }
 }
 
@@ -65,18 +68,28 @@ TEST(ReferenceSlerp, OrthogonalEndpointsKeepTheSecondQuaternion) {
     const quat<M> q0 = quat<M>::identity(), q1{M(0), M(1), M(0), M(0)};  // pi about x
     const quat<M> half = slerp(q0, q1, M(1) / M(2));
     const M s = sqrt(M(2)) / M(2);
-    EXPECT_LT(max_diff(half, quat<M>{s, s, M(0), M(0)}), M(8) * u);
+    // Every rounding within u relative (MPFR, correctly rounded): the normalisations
+    // and both products are exact (components 0 and 1); log(i) = [0, fl(pi/2), 0, 0],
+    // halved exactly: x within u/2 of pi/4 (half an ulp of pi/2); exp: |v| = sqrt(fl(x^2))
+    // = x exactly (the square root of a rounded square); cos x and sin x within
+    // 0.71 u/2 + u/2 = 0.85u; (sin x / x) x two roundings more, 1.41u: 2.3u; s = sqrt2 / 2
+    // within 0.71u. Bound 3u.
+    EXPECT_LT(max_diff(half, quat<M>{s, s, M(0), M(0)}), M(3) * u);
 }
 
 TEST(ReferenceExpLog, PrincipalLogarithmOfNegativeRealsAndFullTurns) {
     const quat<M> l = log(quat<M>{M(-2), M(0), M(0), M(0)});
-    EXPECT_LT(abs(l.w - log(M(2))), M(2) * u);
+    // |q| = sqrt(4) = 2 exactly, so l.w is the same correctly rounded log(2).
+    EXPECT_EQ(l.w, log(M(2)));
     EXPECT_EQ(l.x, pi<M>());
     EXPECT_EQ(l.y, M(0));
     EXPECT_EQ(l.z, M(0));
     // exp of a pure quaternion of length pi is -1 (a full turn of the rotation).
     const quat<M> e = exp(quat<M>{M(0), M(0), pi<M>(), M(0)});
-    EXPECT_LT(max_diff(e, quat<M>{M(-1), M(0), M(0), M(0)}), M(4) * u);
+    // |v| = sqrt(fl(fl(pi)^2)) = fl(pi) exactly (the square root of a rounded square);
+    // fl(pi) - pi = -0.367u at 201 bits, so cos rounds to -1 exactly and the y
+    // component is sin(fl(pi)) = 0.367u times (1 + 3u): below 0.5u.
+    EXPECT_LT(max_diff(e, quat<M>{M(-1), M(0), M(0), M(0)}), M(0.5) * u);
     EXPECT_EQ(log(quat<M>::identity()), (quat<M>{M(0), M(0), M(0), M(0)}));
 }
 
@@ -86,7 +99,11 @@ TEST(ReferenceExpLog, RotationVectorOfTinyAndHalfTurnRotations) {
     const M tiny = M(1) / pow(M(2), 150);
     const vec3<M> r{tiny, M(0), M(0)};
     const vec3<M> back = to_rotation_vector(from_rotation_vector(r));
-    EXPECT_LT(abs(back.x - tiny), M(4) * u * tiny);  // relative: no cancellation anywhere
+    // Exactly, with no cancellation anywhere: r/2 = 2^-151 and its length are exact;
+    // cos 2^-151 = 1 - 2^-303 rounds to 1, sin 2^-151 and atan2(2^-151, 1) are 2^-151
+    // less a relative 2^-302 / 6 (resp. / 3), which rounds back to 2^-151; |q| =
+    // sqrt(1 + 2^-302) rounds to 1; the quotients are 1 and the doubling exact.
+    EXPECT_EQ(back.x, tiny);
     const vec3<M> half = to_rotation_vector(quat<M>{M(0), M(0), M(-1), M(0)});
     EXPECT_EQ(half.y, pi<M>());  // the canonical sign makes the axis +y
 }
@@ -101,10 +118,13 @@ TEST(ReferencePropagation, TinyRateHasNoCancellation) {
     const quat<M> delta = subtract(next, q);  // ~ 1/2 q (.) [0, w]: size 1e-40
     const quat<M> expect = scale(M(1) / M(2), hamilton(q, quat<M>::pure(w)));
     // next - q = 1/2 q (.) [0, w] + O(|w|^2): the second-order terms are
-    // |w|^2/8 ~ 1e-81; rounding in next (|q| = 1) is < 16 u ~ 5e-60 per
-    // component and the subtraction is exact (Sterbenz). Bound: 1e-58, i.e.
-    // delta is right to 18 digits although it is 1e-40 small.
-    EXPECT_LT(max_diff(delta, expect), M("1e-58"));
+    // (1 - cos h) |q_i| <= |w|^2/8 < 1e-80; c = cos h rounds to 1 exactly (1 - 7e-81),
+    // so each component of next is q_i plus three products of size 1e-40 (each
+    // rounded: 1e-100), summed with three roundings: <= 3u |q_i| < 3u; the
+    // subtraction is exact (Sterbenz) and expect's own roundings are 1e-100.
+    // Bound 3u + 1e-80 = 9.2e-61: delta is right to 20 digits although it is
+    // 1e-40 small.
+    EXPECT_LT(max_diff(delta, expect), M(3) * u + M("1e-80"));
     EXPECT_EQ(propagate(q, vec3<M>{}, M(7)), q);  // the zero-rate limit is exactly the identity
 }
 
