@@ -45,6 +45,25 @@ if(QUATREF_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Every library tools/bootstrap installs is optional for a build (without it a
+# subject, a benchmark or a test is left out) but required in CI, where a
+# library that CMake does not find would silently remove its checks: with
+# QUATREF_REQUIRE_ALL_LIBRARIES (ON by default when the environment has
+# CI=true, as .ci/run sets) the configure stops naming each one missing.
+if("$ENV{CI}" STREQUAL "true")
+  set(QUATREF_REQUIRE_ALL_LIBRARIES_DEFAULT ON)
+else()
+  set(QUATREF_REQUIRE_ALL_LIBRARIES_DEFAULT OFF)
+endif()
+option(QUATREF_REQUIRE_ALL_LIBRARIES "Fail the configure when a library that tools/bootstrap installs is not found"
+  ${QUATREF_REQUIRE_ALL_LIBRARIES_DEFAULT})
+# quatref_optional_library(<what it is for> <found>): records <what> as missing when <found> is false.
+function(quatref_optional_library what found)
+  if(NOT found)
+    set_property(GLOBAL APPEND PROPERTY QUATREF_MISSING_LIBRARIES "${what}")
+  endif()
+endfunction()
+
 include(GNUInstallDirs)
 add_subdirectory(reference)
 add_subdirectory(impl)
@@ -56,4 +75,15 @@ if(PROJECT_IS_TOP_LEVEL)
 endif()
 if(QUATREF_BUILD_TESTS AND QUATREF_BUILD_TOOLS AND BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+
+get_property(QUATREF_MISSING_LIBRARIES GLOBAL PROPERTY QUATREF_MISSING_LIBRARIES)
+if(QUATREF_MISSING_LIBRARIES)
+  list(REMOVE_DUPLICATES QUATREF_MISSING_LIBRARIES)
+  list(JOIN QUATREF_MISSING_LIBRARIES "; " QUATREF_MISSING_TEXT)
+  if(PROJECT_IS_TOP_LEVEL AND QUATREF_REQUIRE_ALL_LIBRARIES)
+    message(FATAL_ERROR "quatref: not found, though tools/bootstrap installs them (QUATREF_REQUIRE_ALL_LIBRARIES): "
+      "${QUATREF_MISSING_TEXT}")
+  endif()
+  message(STATUS "quatref: built without ${QUATREF_MISSING_TEXT}")
 endif()

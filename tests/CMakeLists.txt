@@ -37,6 +37,10 @@ quatref_add_test(reference_strict_scalar_test LABEL unit
 add_test(NAME cli.selftest_passes COMMAND quatref_cli selftest --cases 50)
 add_test(NAME cli.gate_passes COMMAND quatref_cli gate)
 # Exit status 2 exactly (not a crash, not 1 = "a check failed").
+# The gate can fail, and names why: mutants of fast under and over the budgets (issue 17).
+add_test(NAME cli.gate_fails_on_mutants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_mutants_test.sh
+  $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.gate_fails_on_mutants PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME cli.unknown_command_is_usage_error
   COMMAND sh -c "\"$0\" frobnicate; test $? -eq 2" $<TARGET_FILE:quatref_cli>)
 add_test(NAME cli.bad_option_is_usage_error
@@ -76,16 +80,21 @@ target_compile_definitions(vectors_check_test PRIVATE QUATREF_SOURCE_DIR="${PROJ
 add_test(NAME cli.check_passes_within_budget
   COMMAND $<TARGET_FILE:quatref_cli> check --impl reference-double --vectors ${PROJECT_SOURCE_DIR}/vectors/product.json --quiet)
 # The fast implementation passes every level-1 test (the CI gate of impl/).
-add_test(NAME vectors.fast_passes_level1 COMMAND $<TARGET_FILE:quatref_cli> check --impl fast --quiet)
+# Our own implementations pass every vector and do no worse than their
+# committed baselines (impl/baselines/; vectors/README.md, "Baselines").
+add_test(NAME vectors.fast_passes_level1 COMMAND $<TARGET_FILE:quatref_cli> check --impl fast --quiet
+  --baseline ${PROJECT_SOURCE_DIR}/impl/baselines/fast.tsv)
 set_tests_properties(vectors.fast_passes_level1 PROPERTIES LABELS vectors)
 # ... and so does it with the accurate product (tools/subjects/fast_accurate.cpp).
-add_test(NAME vectors.fast_accurate_passes_level1 COMMAND $<TARGET_FILE:quatref_cli> check --impl fast-accurate --quiet)
+add_test(NAME vectors.fast_accurate_passes_level1 COMMAND $<TARGET_FILE:quatref_cli> check --impl fast-accurate --quiet
+  --baseline ${PROJECT_SOURCE_DIR}/impl/baselines/fast-accurate.tsv)
 set_tests_properties(vectors.fast_accurate_passes_level1 PROPERTIES LABELS vectors)
 # ... and so does the batch API (tools/subjects/fast_batch.cpp: n = 1, the padded
 # SIMD chunk) on each ISA's kernels; skipped (77) where the CPU lacks the ISA.
 foreach(isa portable avx2 avx512)
   add_test(NAME vectors.fast_batch_passes_level1_${isa}
-    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_isa.sh ${isa} $<TARGET_FILE:quatref_cli> check --impl fast-batch --quiet)
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_with_isa.sh ${isa} $<TARGET_FILE:quatref_cli> check --impl fast-batch --quiet
+      --baseline ${PROJECT_SOURCE_DIR}/impl/baselines/fast-batch-${isa}.tsv)
   set_tests_properties(vectors.fast_batch_passes_level1_${isa} PROPERTIES LABELS vectors SKIP_RETURN_CODE 77)
 endforeach()
 # impl/ shares conventions with reference/, never code.
@@ -226,7 +235,7 @@ target_compile_definitions(audit_findings_test PRIVATE QUATREF_SOURCE_DIR="${PRO
 add_test(NAME cli.audit_exec_probes_the_wire_and_refuses_bad_usage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/audit_cli_test.sh $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
 # (about 25 s; under ASan + UBSan about 500 s: the level-2 laws in multiprecision are 20 times slower there)
-set_tests_properties(cli.audit_exec_probes_the_wire_and_refuses_bad_usage PROPERTIES LABELS cli TIMEOUT 1500)
+set_tests_properties(cli.audit_exec_probes_the_wire_and_refuses_bad_usage PROPERTIES LABELS cli TIMEOUT 1500 SKIP_RETURN_CODE 77)
 add_test(NAME cli.version_names_the_formats COMMAND sh -c "\"$0\" --version | grep -q 'vector format 1'" $<TARGET_FILE:quatref_cli>)
 add_test(NAME cli.each_command_has_its_help
   COMMAND sh -c "for c in gate selftest gen check props audit; do \"$0\" $c --help | head -1 | grep -q \"^usage: quatref $c\" || { echo no help for $c; exit 1; }; done" $<TARGET_FILE:quatref_cli>)

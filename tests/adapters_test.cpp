@@ -24,6 +24,7 @@
 // times smaller than any layout mistake.
 #include "builtin_adapters.hpp"
 #include "library_subject.hpp"
+#include "must_check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -62,33 +63,20 @@ std::vector<std::string> adapter_subjects() {
 constexpr double kS = std::numbers::sqrt2 / 2;  // cos(pi/4) = sin(pi/4), rounded
 constexpr double kPi = std::numbers::pi;
 
-class Adapter : public ::testing::TestWithParam<std::string> {
+/// An adapter case that compared nothing skips (finish(), naming what the
+/// subject lacks), and one that neither compared nor skipped fails
+/// (must_check.hpp): no instantiation passes with zero assertions.
+class Adapter : public quatref::test::must_check<::testing::TestWithParam<std::string>> {
 protected:
     void SetUp() override { s_ = make_builtin_subject(GetParam()); }
-    /// A test that checked nothing must say so: each test ends with finish(),
-    /// which skips (naming what the subject lacks) when no operation applied;
-    /// and a test that neither checked nor skipped fails here (a new test that
-    /// forgets finish(), or an expect() that stops comparing, cannot pass empty).
-    void TearDown() override {
-        if (checked_ == 0 && !IsSkipped())
-            ADD_FAILURE() << GetParam() << ": the test checked nothing and did not skip";
-    }
-    void finish() {
-        if (checked_ > 0) return;
-        std::string lacked;
-        int shown = 0;
-        for (const auto& op : lacked_)
-            if (shown++ < 3) lacked += (lacked.empty() ? "" : ", ") + op;
-        if (lacked_.size() > 3) lacked += ", ... (" + std::to_string(lacked_.size()) + " in all)";
-        GTEST_SKIP() << GetParam() << " has none of the operations this test checks: " << lacked;
-    }
+    void finish() { must_check::finish(GetParam()); }
     double unit() const { return GetParam() == "bullet-float" ? 0x1p-24 : 0x1p-53; }
 
     /// Calls op; returns false (the case does not apply) if the subject lacks it.
     bool call(const std::string& op, const values& in, values& out) {
         const call_result r = s_->call(op, in);
-        if (r.st == status::unsupported) return lacked_.insert(op), false;
-        ++checked_;
+        if (r.st == status::unsupported) return lacking(op), false;
+        checked();
         EXPECT_EQ(r.st, status::ok) << GetParam() << " " << op << ": " << r.message;
         out = r.outputs;
         return r.st == status::ok;
@@ -118,8 +106,6 @@ protected:
     }
 
     std::unique_ptr<subject> s_;
-    int checked_ = 0;             ///< operations called and compared
-    std::set<std::string> lacked_;  ///< operations the subject does not have
 };
 
 TEST_P(Adapter, ProductOfBasisQuaternionsIsExact) {
@@ -222,7 +208,7 @@ TEST_P(Adapter, EulerAnglesOfAGenericRotation) {
         const values q = ref->call("from_euler_" + seq, {angles}).outputs;
         if (op.name.rfind("from_", 0) == 0) {
             if (s_->call(op.name, {angles}).st == status::unsupported) {
-                lacked_.insert(op.name);
+                lacking(op.name);
                 continue;
             }
             ++answered;
@@ -232,10 +218,10 @@ TEST_P(Adapter, EulerAnglesOfAGenericRotation) {
             const bool from_matrix = op.name.rfind("matrix_", 0) == 0;
             const call_result r = s_->call(op.name, from_matrix ? ref->call("to_matrix", q).outputs : q);
             if (r.st == status::unsupported) {
-                lacked_.insert(op.name);
+                lacking(op.name);
                 continue;
             }
-            ++answered, ++checked_;
+            ++answered, checked();
             ASSERT_EQ(r.st, status::ok) << op.name;
             // The angle of the rotation between what the angles make and q:
             // 2 atan2(|vec(conj(back) q)|, |scalar|) (the double cover folded).

@@ -64,7 +64,9 @@ echo '{"format": "something-else"}' > "$out/bad.json"
 # Level 2 with several libraries: those of one convention share each shard,
 # and a library's report is the same as when it runs alone (the shard plan
 # depends on --count and --seed only).
+level2_libraries=no
 if "$quatref" audit --list | grep -q "^ceres .*available$" && "$quatref" audit --list | grep -q "^kdl .*available$"; then
+    level2_libraries=yes
     "$quatref" audit --lib kdl --lib ceres --level 2 --count 40 --out "$out/l2both" >/dev/null 2>"$out/err" || fail "level 2, two libraries: $(cat "$out/err")"
     "$quatref" audit --lib ceres --level 2 --count 40 --out "$out/l2one" >/dev/null 2>"$out/err" || fail "level 2, one library: $(cat "$out/err")"
     python3 - "$out/l2both/audit.json" "$out/l2one/audit.json" <<'PY' || fail "level 2: ceres's report differs when audited with kdl"
@@ -75,5 +77,11 @@ assert list(both) == ["kdl", "ceres"], list(both)
 assert both["ceres"] == one
 assert sum(o.get("run", 0) for o in one["operations"]) > 0
 PY
+fi
+# Without both libraries that block did not run: the test says so as a skip
+# (77, ctest's SKIP_RETURN_CODE), not as a pass.
+if [ "$level2_libraries" = no ]; then
+    echo "skipped: the level-2 block needs the subjects ceres and kdl (the rest passed)"
+    exit 77
 fi
 echo "audit CLI: all checks passed"

@@ -6,7 +6,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # vectors are byte-identical on gcc and clang.
 add_library(quatref_vectors STATIC
   vectors/catalogue.cpp vectors/numbers.cpp vectors/budgets.cpp
-  vectors/cases.cpp vectors/cases_parameters.cpp vectors/euler_metric.cpp vectors/evaluate.cpp vectors/exact.cpp vectors/exact_facts.cpp vectors/generate.cpp vectors/check.cpp vectors/manifest.cpp vectors/exec_subject.cpp vectors/expectations.cpp)
+  vectors/cases.cpp vectors/cases_parameters.cpp vectors/euler_metric.cpp vectors/evaluate.cpp vectors/exact.cpp vectors/exact_facts.cpp vectors/generate.cpp vectors/check.cpp vectors/baseline.cpp vectors/manifest.cpp vectors/exec_subject.cpp vectors/expectations.cpp)
 add_library(quatref::vectors ALIAS quatref_vectors)
 # Its headers are included by their flat names (<subject.hpp>); installed, they
 # keep them in include/quatref/vectors/, which the exported target adds.
@@ -17,7 +17,7 @@ target_link_libraries(quatref_vectors PUBLIC quatref::reference nlohmann_json::n
 set_target_properties(quatref_vectors PROPERTIES EXPORT_NAME vectors)
 install(TARGETS quatref_vectors EXPORT quatrefTargets)
 # What a user's adapter and the kit need (subject.hpp includes catalogue.hpp).
-install(FILES vectors/subject.hpp vectors/catalogue.hpp vectors/check.hpp
+install(FILES vectors/subject.hpp vectors/catalogue.hpp vectors/check.hpp vectors/baseline.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quatref/vectors)
 
 if(QUATREF_FUZZ)
@@ -29,7 +29,7 @@ if(NOT QUATREF_BUILD_TOOLS)
 endif()
 
 add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp
-  subjects/fast.cpp subjects/fast_accurate.cpp subjects/fast_batch.cpp)
+  subjects/fast.cpp subjects/fast_accurate.cpp subjects/fast_batch.cpp subjects/mutants.cpp)
 add_library(quatref::subjects ALIAS quatref_subjects)
 target_include_directories(quatref_subjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/subjects)
 target_link_libraries(quatref_subjects PUBLIC quatref::vectors PRIVATE quatref::fast quatref_warnings)
@@ -41,12 +41,14 @@ if(Eigen3_FOUND)
   target_link_libraries(quatref_subjects PRIVATE Eigen3::Eigen)
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_EIGEN)
 endif()
+quatref_optional_library("Eigen 3.4 (the subject eigen)" "${Eigen3_FOUND}")
 find_path(GLM_INCLUDE_DIR glm/glm.hpp)
 if(GLM_INCLUDE_DIR)
   target_sources(quatref_subjects PRIVATE subjects/glm.cpp subjects/glm_float.cpp)
   target_include_directories(quatref_subjects SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_GLM)
 endif()
+quatref_optional_library("glm (the subjects glm, glm-float)" "${GLM_INCLUDE_DIR}")
 # More C++ libraries as subjects (issue 6, the audit), each only where it is
 # found; QUATREF_SUBJECT_<LIB> tells builtin.cpp (and the tests) which. Their
 # headers go in as SYSTEM includes (-Werror does not judge them).
@@ -57,6 +59,7 @@ if(BOOST_MATH_QUATERNION_INCLUDE_DIR)
   target_include_directories(quatref_subjects SYSTEM PRIVATE ${BOOST_MATH_QUATERNION_INCLUDE_DIR})
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_BOOST_MATH)
 endif()
+quatref_optional_library("boost/math/quaternion.hpp (the subject boost-math)" "${BOOST_MATH_QUATERNION_INCLUDE_DIR}")
 # Ceres Solver's rotation.h ("ceres"): header-only templates; it includes
 # glog/logging.h, whose DCHECKs (live without NDEBUG) need libglog.
 find_path(CERES_ROTATION_INCLUDE_DIR ceres/rotation.h)
@@ -68,6 +71,12 @@ if(CERES_ROTATION_INCLUDE_DIR AND GLOG_INCLUDE_DIR AND TARGET glog::glog)
   target_link_libraries(quatref_subjects PRIVATE glog::glog)
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_CERES)
 endif()
+quatref_optional_library("ceres/rotation.h (the subject ceres)" "${CERES_ROTATION_INCLUDE_DIR}")
+set(QUATREF_GLOG_FOUND OFF)
+if(GLOG_INCLUDE_DIR AND TARGET glog::glog)
+  set(QUATREF_GLOG_FOUND ON)
+endif()
+quatref_optional_library("glog (the subject ceres)" ${QUATREF_GLOG_FOUND})
 # orocos KDL ("kdl"): Rotation's quaternion functions live in liborocos-kdl.
 find_package(orocos_kdl QUIET)
 find_path(KDL_INCLUDE_DIR kdl/frames.hpp)
@@ -77,6 +86,11 @@ if(orocos_kdl_FOUND AND KDL_INCLUDE_DIR)
   target_link_libraries(quatref_subjects PRIVATE ${orocos_kdl_LIBRARIES})
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_KDL)
 endif()
+set(QUATREF_KDL_FOUND OFF)
+if(orocos_kdl_FOUND AND KDL_INCLUDE_DIR)
+  set(QUATREF_KDL_FOUND ON)
+endif()
+quatref_optional_library("orocos KDL (the subject kdl)" ${QUATREF_KDL_FOUND})
 # Bullet's LinearMath ("bullet", btScalar = double; "bullet-float", Debian's
 # default float build): header-only for btQuaternion and btMatrix3x3, one
 # translation unit per precision.
@@ -87,6 +101,7 @@ if(BULLET_LINEARMATH_INCLUDE_DIR)
   target_include_directories(quatref_subjects SYSTEM PRIVATE ${BULLET_LINEARMATH_INCLUDE_DIR})
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_BULLET)
 endif()
+quatref_optional_library("Bullet's LinearMath (the subjects bullet, bullet-float)" "${BULLET_LINEARMATH_INCLUDE_DIR}")
 # tf2's LinearMath ("tf2"): header-only for Quaternion and Matrix3x3; it has
 # no version macro, so the Debian package's version is passed in.
 find_path(TF2_LINEARMATH_INCLUDE_DIR tf2/LinearMath/Quaternion.h)
@@ -102,6 +117,11 @@ if(TF2_LINEARMATH_INCLUDE_DIR AND ROS_MACROS_INCLUDE_DIR)
   target_include_directories(quatref_subjects SYSTEM PRIVATE ${TF2_LINEARMATH_INCLUDE_DIR} ${ROS_MACROS_INCLUDE_DIR})
   target_compile_definitions(quatref_subjects PUBLIC QUATREF_SUBJECT_TF2)
 endif()
+set(QUATREF_TF2_FOUND OFF)
+if(TF2_LINEARMATH_INCLUDE_DIR AND ROS_MACROS_INCLUDE_DIR)
+  set(QUATREF_TF2_FOUND ON)
+endif()
+quatref_optional_library("tf2's LinearMath and ros/macros.h (the subject tf2)" ${QUATREF_TF2_FOUND})
 
 # The audit of third-party libraries (tools/audit/README.md).
 add_library(quatref_audit STATIC audit/fingerprint.cpp audit/fingerprint_euler.cpp audit/euler_judge.cpp audit/audit.cpp audit/shrink.cpp)
@@ -125,6 +145,7 @@ if(benchmark_FOUND)
   target_compile_definitions(quatref_vectors_bench PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(quatref_vectors_bench PRIVATE quatref::subjects benchmark::benchmark quatref_warnings)
 endif()
+quatref_optional_library("Google Benchmark (the benchmarks)" "${benchmark_FOUND}")
 
 # The audit report's renderers (tools/audit/render.hpp): Markdown and
 # self-contained HTML with inline SVG plots, from the quatref-audit/1 JSON alone.

@@ -11,6 +11,7 @@
 
 namespace quatref::vec {
 class subject;
+struct check_report;
 }
 namespace quatref::audit {
 struct library;
@@ -56,6 +57,13 @@ struct audit_run {
     long unconfirmed = 0;
 };
 audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit_options& o, const std::string& out);
+
+/// Compares a check with the baseline file `path` (tools/vectors/baseline.hpp)
+/// and appends to `text` one line per regression, each prefixed by `indent`,
+/// then a summary line. Returns the number of regressions, or -1 when the file
+/// cannot be read or is not this subject's (said in `text`).
+long compare_with_baseline_file(const quatref::vec::check_report& r, const std::string& path, const std::string& indent,
+                                std::string& text);
 
 int cmd_selftest(int argc, char** argv);
 int cmd_gen(int argc, char** argv);

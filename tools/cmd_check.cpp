@@ -1,20 +1,48 @@
 // `quatref check`: the conformance gate (vectors/README.md).
 #include "cli.hpp"
 
+#include <baseline.hpp>
 #include <check.hpp>
 #include <exec_subject.hpp>
 #include <numbers.hpp>
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 namespace quatref::cli {
 
+long compare_with_baseline_file(const vec::check_report& r, const std::string& path, const std::string& indent,
+                                std::string& text) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        text += indent + "cannot read the baseline " + path + "\n";
+        return -1;
+    }
+    std::ostringstream file;
+    file << in.rdbuf();
+    vec::baseline_comparison c;
+    try {
+        c = vec::compare_with_baseline(r, vec::parse_baseline(file.str(), path));
+    } catch (const vec::baseline_error& e) {
+        text += indent + "bad baseline: " + e.what() + "\n";
+        return -1;
+    }
+    for (const auto& line : c.regressions) text += indent + "regression: " + line + "\n";
+    auto plural = [](std::size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
+    text += indent + "baseline " + path + ": " + std::to_string(c.compared) + " cells compared, " +
+            plural(c.regressions.size(), "regression") + ", " + plural(c.improvements.size(), "improvement") +
+            (c.improvements.empty() ? "" : " (to tighten, re-record on every platform it must hold on)") + ", " +
+            plural(c.new_cells.size(), "new cell") + "\n";
+    return static_cast<long>(c.regressions.size());
+}
+
 int cmd_check(int argc, char** argv) {
     subject_options so;
-    std::string json_out, junit_out;
+    std::string json_out, junit_out, baseline_in, baseline_out, baseline_widen;
     std::filesystem::path vectors = default_vectors_dir();
     bool all_flags = false, quiet = false;
     for (int i = 0; i < argc; ++i) {
@@ -23,6 +51,9 @@ int cmd_check(int argc, char** argv) {
         if (a == "--vectors") vectors = option_value(argc, argv, i);
         else if (a == "--json") json_out = option_value(argc, argv, i);
         else if (a == "--junit") junit_out = option_value(argc, argv, i);
+        else if (a == "--baseline") baseline_in = option_value(argc, argv, i);
+        else if (a == "--write-baseline") baseline_out = option_value(argc, argv, i);
+        else if (a == "--widen-baseline") baseline_widen = option_value(argc, argv, i);
         else if (a == "--all-flags") all_flags = true;
         else if (a == "--quiet") quiet = true;
         else throw usage_error("unknown option " + a);
@@ -72,7 +103,37 @@ int cmd_check(int argc, char** argv) {
                      rep.broken, rep.broken == 1 ? "" : "s", rep.first_broken.c_str());
         return 2;
     }
-    return rep.failed() > 0 ? 1 : 0;
+    // A baseline: what this subject achieved before; any cell that got worse
+    // fails the run, even under the budget (vectors/README.md, "Baselines").
+    long regressions = 0;
+    if (!baseline_in.empty()) {
+        std::string text;
+        regressions = compare_with_baseline_file(rep, baseline_in, "", text);
+        std::fputs(text.c_str(), regressions < 0 ? stderr : stdout);
+        if (regressions < 0) return 2;
+    }
+    if (!baseline_out.empty()) {
+        vec::write_file_atomically(baseline_out, vec::baseline_text(vec::baseline_of(rep)));
+        if (!quiet) std::printf("baseline written to %s\n", baseline_out.c_str());
+    }
+    // --widen-baseline: the loosest of the file and this run (a second platform,
+    // whose C library rounds some functions differently); a new file as written.
+    if (!baseline_widen.empty()) {
+        vec::baseline b = vec::baseline_of(rep);
+        if (std::ifstream in(baseline_widen, std::ios::binary); in) {
+            std::ostringstream file;
+            file << in.rdbuf();
+            try {
+                b = vec::loosest(vec::parse_baseline(file.str(), baseline_widen), b);
+            } catch (const vec::baseline_error& e) {
+                std::fprintf(stderr, "quatref check: bad baseline: %s\n", e.what());
+                return 2;
+            }
+        }
+        vec::write_file_atomically(baseline_widen, vec::baseline_text(b));
+        if (!quiet) std::printf("baseline widened in %s\n", baseline_widen.c_str());
+    }
+    return rep.failed() > 0 || regressions > 0 ? 1 : 0;
 }
 
 }  // namespace quatref::cli

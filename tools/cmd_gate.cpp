@@ -3,13 +3,16 @@
 // vectors and holds each to its expectation (vectors/expectations.cpp): the
 // reference at double and the textbook subject must fail exactly where their
 // formulas are known to break, and the Python example adapter (the text
-// protocol) must pass every operation it implements; then the laws of
+// protocol) must pass every operation it implements, and our own
+// implementations (fast, fast-accurate, fast-batch) must do no worse than their
+// committed baselines (impl/baselines/, tools/vectors/baseline.hpp); then the laws of
 // properties/ on the reference at 200 bits and on the implementations that
 // must satisfy every one (fast, fast-accurate, fast-batch, reference-double).
 #include "cli.hpp"
 
 #include "audit/audit.hpp"
 
+#include <builtin_adapters.hpp>
 #include <check.hpp>
 #include <exec_subject.hpp>
 #include <expectations.hpp>
@@ -19,6 +22,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -59,6 +63,15 @@ std::filesystem::path default_audit_out() {
     return std::filesystem::temp_directory_path() / ("quatref-gate-audit-" + std::to_string(::getpid()));
 }
 
+/// The committed baseline of a built-in subject held to one (our own
+/// implementations; fast-batch per ISA, whose kernels round differently), or "".
+std::string baseline_path(const std::string& subject) {
+    const std::filesystem::path dir = std::filesystem::path(QUATREF_SOURCE_DIR) / "impl" / "baselines";
+    if (subject == "fast" || subject == "fast-accurate") return (dir / (subject + ".tsv")).string();
+    if (subject == "fast-batch") return (dir / ("fast-batch-" + vec::fast_batch_isa() + ".tsv")).string();
+    return "";
+}
+
 }  // namespace
 
 int cmd_gate(int argc, char** argv) {
@@ -72,6 +85,8 @@ int cmd_gate(int argc, char** argv) {
         else throw usage_error("unknown option " + a);
     }
     bool ok = true;
+    if (const char* m = std::getenv("QUATREF_MUTANT"); m != nullptr && *m != '\0')
+        std::printf("QUATREF_MUTANT=%s: a built-in subject is broken on purpose (tools/subjects/mutants.cpp)\n\n", m);
 
     verify::options so;
     so.cases = 50;
@@ -97,9 +112,16 @@ int cmd_gate(int argc, char** argv) {
         auto s = vec::make_builtin_subject(e.subject);
         const vec::check_report r = vec::run_check(*s, files);
         const vec::verdict v = vec::judge(e, r);
-        line(e.subject, r, v.as_expected, e.why);
+        // Our own implementations are also held to what they achieved before
+        // (impl/baselines/): a regression under the budget fails the gate too.
+        std::string baseline_text;
+        long regressions = 0;
+        if (const std::string b = baseline_path(e.subject); !b.empty())
+            regressions = compare_with_baseline_file(r, b, std::string(21, ' '), baseline_text);
+        line(e.subject, r, v.as_expected && regressions == 0, e.why);
         for (std::size_t i = 0; i < v.unexpected.size() && i < 5; ++i)
             std::printf("%-18s   unexpected: %s %s\n", "", v.unexpected[i].id.c_str(), v.unexpected[i].what.c_str());
+        std::fputs(baseline_text.c_str(), stdout);
     }
     const std::string py = "/usr/bin/python3";
     const std::string adapter = std::string(QUATREF_SOURCE_DIR) + "/tools/adapters/python_example.py";

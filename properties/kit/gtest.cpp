@@ -91,9 +91,14 @@ public:
         if (!missing.empty())
             GTEST_SKIP() << who << ": not available: " << missing << (rep.run() > 0 ? "; the rest passed:\n" : "\n")
                          << summary.str();
-        if (rep.run() == 0)
-            GTEST_SKIP() << who << ": " << file_.string() << " has no tests in this convention ("
-                         << rep.tests_skipped_convention << " in others)";
+        // A subject checked on nothing has not passed: a convention with no
+        // vectors is a failure, not a skip (issue 17), so that a suite cannot
+        // go green having compared no value.
+        if (rep.run() == 0) {
+            ADD_FAILURE_AT(at_.file, at_.line) << who << ": " << file_.string() << " has no tests in this convention ("
+                                               << rep.tests_skipped_convention << " in others): nothing was checked";
+            return;
+        }
         std::cout << who << ", " << file_.filename().string() << ":\n" << summary.str();
         RecordProperty("tests", static_cast<int>(rep.run()));
     }

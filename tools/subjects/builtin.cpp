@@ -54,7 +54,7 @@ std::vector<std::string> builtin_subject_names() {
 
 std::unique_ptr<subject> make_builtin_subject(const std::string& name) {
     for (const auto& e : kBuiltins)
-        if (name == e.name) return e.make();
+        if (name == e.name) return apply_mutant(name, e.make());
     std::string known;
     for (const auto& e : kBuiltins) known += (known.empty() ? "" : ", ") + std::string(e.name);
     throw std::invalid_argument("unknown built-in subject '" + name + "' (known: " + known + ")");

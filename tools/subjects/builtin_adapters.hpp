@@ -108,6 +108,12 @@ std::unique_ptr<subject> make_fast_subject();
 std::unique_ptr<subject> make_fast_accurate_subject();
 /// quatref::fast's batch API (n = 1) where it has the operation, in fast_batch.cpp.
 std::unique_ptr<subject> make_fast_batch_subject();
+/// The batch kernels make_fast_batch_subject() uses ("portable", "avx2", "avx512"):
+/// their results differ, so each has its own baseline (impl/baselines/).
+std::string fast_batch_isa();
+/// The subject, or its mutant when QUATREF_MUTANT=NAME:MUTATION names it
+/// (mutants.cpp; throws std::invalid_argument for an unknown mutation).
+std::unique_ptr<subject> apply_mutant(const std::string& name, std::unique_ptr<subject> s);
 #ifdef QUATREF_SUBJECT_EIGEN
 /// Eigen 3.4's Quaterniond, in eigen.cpp (built only where Eigen 3.4 is found).
 std::unique_ptr<subject> make_eigen_subject();

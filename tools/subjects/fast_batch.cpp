@@ -65,5 +65,6 @@ struct fast_batch_adapter : fast_subject::fast_adapter {
 }  // namespace
 
 std::unique_ptr<subject> make_fast_batch_subject() { return make_static_subject<fast_batch_adapter>(); }
+std::string fast_batch_isa() { return b::isa_name(b::selected_isa()); }
 
 }  // namespace quatref::vec
