@@ -195,7 +195,13 @@ TEST_P(PropagateOnEachIsa, ZeroAndTinyRates) {
             } else {
                 const double qn = std::sqrt(in[i].q.w * in[i].q.w + in[i].q.x * in[i].q.x + in[i].q.y * in[i].q.y +
                                             in[i].q.z * in[i].q.z);
-                const double tol = 2 * 4.03125 * u * qn * (1 + 1e-6);  // |p| = 1 to within 2^-50
+                // Both products within 4.03125 u |q||p| of the exact q (.) p, with |p| =
+                // sqrt(1 + |dt w/2|^2) < 1 + 2^-56 (|w| <= 1e-8, dt <= 1); qn's and tol's
+                // own roundings 6u relative, second-order terms O(u) relative; the
+                // underflowing products' 2^-1075 each (q's non-zero components are
+                // multiples of 2^-52, so the tolerance is above 2^-102): all inside the
+                // factor 1 + 2^-50.
+                const double tol = 2 * 4.03125 * u * qn * (1 + 0x1p-50);
                 EXPECT_LE(std::fabs(got[i].w - want.w), tol) << i;
                 EXPECT_LE(std::fabs(got[i].x - want.x), tol) << i;
                 EXPECT_LE(std::fabs(got[i].y - want.y), tol) << i;

@@ -87,10 +87,12 @@ class SinCosOnEachIsa : public OnEachIsa {};
 
 TEST(SinCosInputs, TheNearMultiplesAreWhereTheReductionCancelsMost) {
     // The inputs the reduction's analysis rests on (sincos.hpp): the closest,
-    // 2^-60.49 from 29 pi/2, and none of the listed ones farther than 2^-53.
+    // 2^-60.49 from 29 pi/2 (quoted to two decimals: within 0.005 of the exponent;
+    // MPFR's 201-bit log2 adds 2^-190), and none of the listed ones farther than
+    // 2^-53.
     const M half_pi = boost::math::constants::half_pi<M>();
     const double x0 = closest_to_multiples[0];
-    EXPECT_NEAR(static_cast<double>(log2(abs(M(x0) - 29 * half_pi))), -60.49, 0.01);
+    EXPECT_NEAR(static_cast<double>(log2(abs(M(x0) - 29 * half_pi))), -60.49, 0.005);
     for (double x : closest_to_multiples) {
         const M k = round(M(x) / half_pi);
         EXPECT_LT(abs(M(x) - k * half_pi), M(0x1p-53)) << x;

@@ -571,12 +571,13 @@ TEST(SquaredNorm, ExtremeMagnitudes) {
 TEST(Normalize, ExtremeMagnitudes) {
     // (0, 3 2^-1060, 4 2^-1060, 0) -> (0, 0.6, 0.8, 0): budget 4 ulp; here the
     // scaled squares, their sum and sqrt (0.75^2 + 1 = 1.5625 = 1.25^2) are
-    // exact, so only the division rounds (0.5 ulp): 2 ulp leaves a factor 4.
+    // exact, so only the division rounds: 0.5 ulp (0.6L and 0.8L are within
+    // 2^-64 relative, 0.001 ulp, of 3/5 and 4/5, which are not midpoints).
     {
         const quat n = fq::normalize({0, 3 * 0x1p-1060, 4 * 0x1p-1060, 0});
         EXPECT_EQ(n.w, 0);
-        EXPECT_LE(ulps(n.x, 0.6L), 2);
-        EXPECT_LE(ulps(n.y, 0.8L), 2);
+        EXPECT_LE(ulps(n.x, 0.6L), 0.5);
+        EXPECT_LE(ulps(n.y, 0.8L), 0.5);
         EXPECT_EQ(n.z, 0);
     }
     const quat cases[] = {{3e300, 4e300, 0, 0},         {1e308, 1e308, 1e308, 1e308},  {-1e308, 0, 1e-308, 1e300},
@@ -1253,8 +1254,12 @@ TEST(FromMatrix, RoundTripOfRandomQuaternions) {
         ++pivots[std::max_element(a, a + 4) - a];
         const quat c = fq::from_matrix(fq::to_matrix(q));
         ASSERT_LE(rotation_u(c, x), kToMatrixPropagatedU + kFromMatrixU) << str(q) << " -> " << str(c);
-        if (std::fabs(x.w) > 1e-12L) {  // otherwise the sign of w is not determined by a 42u-accurate result
-            ASSERT_GT(c.w, 0) << str(q) << " -> " << str(c);  // (|w| > 1e-12 >> 42u)
+        // c turns x's rotation by <= 42u, so c is within 2 sin(42u/4) < 21u of +-x, plus
+        // its distance from the unit sphere (normalize's 4 ulp, <= 4u): 25u. Where |x.w|
+        // exceeds that, the canonical c must take x's sign (otherwise it is not
+        // determined by a 42u-accurate result).
+        if (std::fabs(x.w) > 25 * static_cast<ld>(u)) {
+            ASSERT_GT(c.w, 0) << str(q) << " -> " << str(c);
             ASSERT_GT(dot(L(c), x), 0) << str(q);
         }
     }
@@ -1480,8 +1485,9 @@ TEST(Slerp, NearlyEqualInputsStillHonourT) {
         const quat r2 = fq::slerp({0, 1, 0, 0}, {0, 1, -e, 0}, t);
         EXPECT_LE(rel_u(r2.y, -std::sin(t * th)), 13) << t << " " << str(r2);
     }
-    // The interpolant at t = 1/2 is half the angle: z = 2.5e-13.
-    EXPECT_LE(rel_u(fq::slerp(kIdentity, {1, 0, 0, e}, 0.5).z, 2.5e-13L), 13);
+    // The interpolant at t = 1/2 is half the angle: z = sin(atan(e)/2) = e/2 (1 - O(e^2)),
+    // and e = fl(5e-13) is within u/2 relative of 5e-13: 13u + 0.5u against 2.5e-13.
+    EXPECT_LE(rel_u(fq::slerp(kIdentity, {1, 0, 0, e}, 0.5).z, 2.5e-13L), 13.5);
     // Random a: the rotation metric (absolute), budget 36 + 11 t.
     SplitMix64 rng{quatref::test::test_seed()};
     for (int n = 0; n < 200; ++n) {

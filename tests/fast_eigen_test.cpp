@@ -44,18 +44,34 @@ TEST(FastEigen, SameProductAndRotationConventionsAsEigen) {
     EXPECT_EQ(ours.w, k.w);
     EXPECT_EQ(ours.z, k.z);
     EXPECT_EQ(ours.z, 1);
-    // A quarter turn about z takes x to y in both (active rotation). 4u bound:
-    // the two libraries round cos(pi/4) products differently.
+    // A quarter turn about z takes x to y in both (active rotation). Bounds, in
+    // u = 2^-53 (first order): q = (c, 0, 0, s), c and s the C library's cos and
+    // sin of h = fl(pi/2)/2 (|h - pi/4| < 0.3u) within 1 ulp = u each, so
+    // |q|^2 = c^2 + s^2 is 1 within 2 (0.71 + 0.71) u = 2.9u, and 2cs = |q|^2
+    // sin 2h' with h' = atan2(s, c) within 1.5u of pi/4: 2cs/|q|^2 = 1 - O(u^2).
+    //  - rotate: t = q (.) [0, x] = (0, c, s, 0) exactly; y = (c/n2) s + c (s/n2),
+    //    n2 = fl(c^2) + fl(s^2) rounded (2u relative), the divisions and products
+    //    u each, the sum u: 5u relative of 2cs/|q|^2.
+    //  - Eigen's v + w uv + q_v x uv: uv = (0, 2s, 0) exactly, y = fl(2 c s): 2cs
+    //    within 2.9u of 1 (|q|^2), and the rounding u: 3.9u.
+    const double u = 0x1p-53;
     const quat q = from_axis_angle({0, 0, 1}, 1.5707963267948966);
     const vec3 a = rotate(q, {1, 0, 0});
     const vec3 b = from_eigen(Eigen::Vector3d(to_eigen(q) * Eigen::Vector3d(1, 0, 0)));
-    EXPECT_NEAR(a.y, 1, 4 * 0x1p-53);
-    EXPECT_NEAR(b.y, 1, 4 * 0x1p-53);
-    // to_matrix is Eigen's toRotationMatrix (active), to 4u per entry.
+    EXPECT_NEAR(a.y, 1, 5 * u);
+    EXPECT_NEAR(b.y, 1, 3.9 * u);
+    // to_matrix is Eigen's toRotationMatrix (active). Entry by entry (r = fl(1/n2),
+    // within 2.9u + 2u + u of 1): the four zeros are exact in both; r22 = r n2
+    // (d + 2 zz is n2's very sum) within 2u of 1, Eigen's 1 exactly; r00 = r11 = r d
+    // with d = fl(c^2) - fl(s^2) (Sterbenz) within u of c^2 - s^2 = O(u), Eigen's
+    // 1 - fl(2 s^2) within u of 1 - 2s^2 = c^2 - s^2 + (1 - |q|^2): u + 2.9u + u apart;
+    // r01 = -r 2 fl(cs) (1 + u) and Eigen's -2 fl(cs) exactly (twz = fl(2s c) =
+    // 2 fl(cs)): |r01 - e01| <= |r (1 + u) - 1| = 5.9u + u, and r10 alike. The
+    // largest, 6.9u, bounds every entry.
     const mat3 r = to_matrix(q);
     const mat3 er = from_eigen(to_eigen(q).toRotationMatrix());
     for (int x = 0; x < 3; ++x)
-        for (int y = 0; y < 3; ++y) EXPECT_NEAR(r.m[x][y], er.m[x][y], 4 * 0x1p-53) << x << "," << y;
+        for (int y = 0; y < 3; ++y) EXPECT_NEAR(r.m[x][y], er.m[x][y], 6.9 * u) << x << "," << y;
 }
 
 }  // namespace

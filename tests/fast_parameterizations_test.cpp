@@ -205,11 +205,12 @@ struct worst {
 // |a| + |b|, at most 2 sqrt2 u normwise: 5.7u in rotation). A priori: 12u +
 // 7.7u (1-ulp libm), 6u + 7.7u = 13.7u (half-ulp); these worst cases need all
 // errors aligned, which the rounding of independent operations does not give
-// (measured: under 4u). The test holds the golden vectors' budget, 10u.
-constexpr double kFromEulerU = 10;
-// | |q| - 1 | for from_euler: each factor's norm within max|e| of 1 (u, half-ulp
-// libm), the products' roundings u and 2 sqrt2 u normwise: 3u + u + 2.9u = 7u.
-constexpr double kFromEulerNormU = 7;
+// (measured: under 4u). The test holds the 1-ulp figure, 19.7u, inside the
+// golden vectors' budget, 40u: no premise needed.
+constexpr double kFromEulerU = 19.7;
+// | |q| - 1 | for from_euler: each factor's norm within max|e| of 1 (2u, 1-ulp
+// libm), the products' roundings u and 2 sqrt2 u normwise: 6u + u + 2.9u = 9.9u.
+constexpr double kFromEulerNormU = 9.9;
 // to_euler, the angles against the exact angles of the (exact) input: sigma =
 // atan2 of two sums with one rounding each (relative u each, which moves the
 // angle by at most |sin cos| 2u <= u) plus atan2's 1 ulp (<= 4u at |sigma| in
@@ -222,9 +223,14 @@ constexpr double kFromEulerNormU = 7;
 // proper b = 2 atan2(h1, h0), h's 2u relative each (2u on the angle) and atan2's
 // 1 ulp (2u below pi/2): b <= 8u. All of it everywhere, gimbal lock included
 // (the sums are of the exact input), but the oracle (matrix route) is accurate
-// only away from lock: its long-double error is about 2^-64 / (distance to
-// lock), below 0.1 u for distance >= 2^-7.
-constexpr double kToEulerAngleU = 12, kToEulerBU = 12;
+// only away from lock. Its long-double error (e = 2^-64 = u/2048): quat_matrix's
+// entries within 17e (diagonal: seven roundings in d and n2 each, the sum, the
+// quotient) and 11e (off-diagonal); a and c are atan2s of an entry pair of radius
+// distance to lock (|cos b| or |sin b|), turned by sqrt(17^2 + 11^2) e / distance
+// = 20.2e / distance, 1.26u at the distance 2^-7 below which a and c are not
+// compared, plus atan2l's ulp (0.002u): kOracleAngleU = 1.3, added to their
+// tolerance; b's pair has radius 1 (0.02u, neglected).
+constexpr double kToEulerAngleU = 12, kToEulerBU = 12, kOracleAngleU = 1.3;
 constexpr ld kOracleLockDistance = 0x1p-7L;
 // to_euler, the rotation of the returned angles against the input's: in the
 // orthonormal parameterisation of section 13 (for proper sequences q = [cos
@@ -234,8 +240,8 @@ constexpr ld kOracleLockDistance = 0x1p-7L;
 // carries sigma's error plus half of the two wraps' 2u each: 7u with a 1-ulp
 // libm, 5u with a half-ulp one (sigma 3u); b/2 6u (1-ulp) or 5u (half-ulp).
 // Rotation: 2 sqrt(7^2 + 6^2) = 18.4u (1-ulp), 2 sqrt(5^2 + 5^2) = 14.1u
-// (half-ulp): the golden vectors' budget, 16u, holds with the half-ulp premise.
-constexpr double kToEulerRotationU = 16;
+// (half-ulp); the test holds the 1-ulp figure (the golden vectors' budget is 80u).
+constexpr double kToEulerRotationU = 18.4;
 
 // ---- section 13: names -------------------------------------------------------------
 
@@ -283,8 +289,12 @@ TEST(FastEulerNames, AnythingElseIsRefused) {
 
 TEST(FastEulerOracle, MatrixFormulasInvertTheMatrixProduct) {
     // The test's own oracle: angles -> R (long double) -> angles, away from lock.
-    // Long-double rounding 2^-64 per entry, amplified by at most 1/distance <= 2^7:
-    // 2^-57 = u/16 (asserted: 0.1 u).
+    // In e = 2^-64: cosl and sinl within 1 ulp (2e), the first product's entries
+    // single products (5e), the second's two-term sums (8e sqrt2 + e = 12.3e); a
+    // and c are atan2ls of a pair of radius distance, turned by 12.3 sqrt2 e /
+    // distance = 17.4e / distance, plus atan2l's ulp (4e at most); b's pair has
+    // radius 1 (12.3e, and hypotl's 12.3 sqrt2 e + 2e: the pair within 23e, plus
+    // atan2l's 2e).
     rng r{quatref::test::test_seed()};
     for (const euler_sequence& s : fq::all_euler_sequences())
         for (int n = 0; n < 200; ++n) {
@@ -292,9 +302,10 @@ TEST(FastEulerOracle, MatrixFormulasInvertTheMatrixProduct) {
             const ld b = s.i == s.k ? r.uniform(0, M_PI) : r.uniform(-M_PI / 2, M_PI / 2);
             if (lock_distance(s, b) < kOracleLockDistance) continue;
             const langles e = matrix_angles(s, euler_matrix(s, a, b, c));
-            EXPECT_LE(angle_diff(e.a, a), 0.1L * u) << name(s);
-            EXPECT_LE(std::fabs(e.b - b), 0.1L * u) << name(s);
-            EXPECT_LE(angle_diff(e.c, c), 0.1L * u) << name(s);
+            const ld ac = 17.4L * 0x1p-64L / lock_distance(s, b) + 4 * 0x1p-64L, bt = 25 * 0x1p-64L;
+            EXPECT_LE(angle_diff(e.a, a), ac) << name(s);
+            EXPECT_LE(std::fabs(e.b - b), bt) << name(s);
+            EXPECT_LE(angle_diff(e.c, c), ac) << name(s);
         }
 }
 
@@ -388,8 +399,8 @@ void check_to_euler(const euler_sequence& s, const quat& q, worst* rot = nullptr
         const double da = static_cast<double>(angle_diff(e.x, o.a)) / u;
         const double dc = static_cast<double>(angle_diff(e.z, o.c)) / u;
         if (ang) ang->see(std::fmax(db, std::fmax(da, dc)));
-        EXPECT_LE(da, kToEulerAngleU) << name(s) << " q = " << str(q);
-        EXPECT_LE(dc, kToEulerAngleU) << name(s) << " q = " << str(q);
+        EXPECT_LE(da, kToEulerAngleU + kOracleAngleU) << name(s) << " q = " << str(q);
+        EXPECT_LE(dc, kToEulerAngleU + kOracleAngleU) << name(s) << " q = " << str(q);
     }
 }
 
@@ -407,7 +418,7 @@ TEST(FastToEuler, RandomRotationsAgainstTheMatrixRoute) {
 TEST(FastToEuler, RoundTripFromCanonicalAngles) {
     // angles -> from_euler -> to_euler: the quaternion is within kFromEulerU of the
     // angles' rotation, the returned angles' rotation within kToEulerRotationU of
-    // the quaternion's, so the two angle triples' rotations are within 26u; a
+    // the quaternion's, so the two angle triples' rotations are within 38.1u; a
     // rotation moved by d moves b by at most d and a, c by at most sqrt2 d /
     // distance (the Euler-rate equations: e.g. for zyx, a' = (w_y sin c + w_z cos c)
     // / cos b, bounded by |w| / cos b, c' = w_x + (...) tan b, by sqrt2 |w| / cos
@@ -499,7 +510,10 @@ TEST(FastToEuler, ExactGimbalLockSetsTheThirdAngleToZero) {
     const vec3 t = fq::to_euler(fq::euler_sequence_from_name("intrinsic_zyx"), {cq, -sq, cq, sq});
     EXPECT_EQ(t.z, 0.0);
     EXPECT_EQ(t.y, M_PI / 2);
-    EXPECT_NEAR(t.x, 0.5, 4 * u);  // 2 atan2(s, c): atan2 of (c + c, s + s) 1 ulp (u at 0.25) + u, doubled
+    // a = 2 atan2(s + s, c + c) (the sums exact): the 1-ulp cq, sq (1.03u and 1.01u
+    // relative) turn the pair by at most |sin cos| 2.04u = 0.49u, atan2 adds 1 ulp of a
+    // value near 0.25 (u/2), doubled exactly: 1.98u.
+    EXPECT_NEAR(t.x, 0.5, 2 * u);
 }
 
 /// The 24 rotations of the cube as exact (non-unit) integer quaternions.
@@ -729,17 +743,30 @@ TEST(FastRodrigues, ComposeAgainstTheFormulaEvenNearItsSingularity) {
         w.see(e);
         EXPECT_LE(e, 1) << str(g2) << " then " << str(g1);
     }
-    // Composition is the quaternion product (section 14): first g1, then g2.
+    // Composition is the quaternion product (section 14): first g1, then g2. Both
+    // against the exact G = vec(P)/P0, P = Q2 (.) Q1 (Q_k = from_rodrigues(g_k) exact,
+    // unit): g within compose's own tolerance above; via = to_rodrigues(p) with p the
+    // product of the rounded q_k (4u relative per component each, FromRodrigues
+    // above: |q_k - Q_k| <= 4u, which moves each component of the product by at most
+    // 4u + 4u) and its rounding (4.03125u |q2||q1|, the product's budget): p within
+    // E = 12.04u of P per component, so p_i / p0 within E (1 + |G_i|) / (|P0| - E) of
+    // G_i, and the division u |via_i| more. |P0| = |1 - g2.g1| / sqrt((1 + |g2|^2)(1 +
+    // |g1|^2)) (in binary128, as the oracle's d). A reversed cross product errs by O(1).
     for (int n = 0; n < 200; ++n) {
         const vec3 g1 = r.vec(-1, 1), g2 = r.vec(-1, 1);
         const quat p = fq::product(fq::from_rodrigues(g2), fq::from_rodrigues(g1));
         const vec3 via = fq::to_rodrigues(p), g = fq::compose_rodrigues(g2, g1);
-        // from_rodrigues 4u each, the product 3u, to_rodrigues u per component,
-        // of quantities of magnitude at most (1 + |g|)^2 / (1 - g2.g1)... only a check of
-        // the operand order: 1e-12 relative (a reversed cross product errs by O(1)).
-        EXPECT_NEAR(g.x, via.x, 1e-12 * (1 + std::fabs(via.x)));
-        EXPECT_NEAR(g.y, via.y, 1e-12 * (1 + std::fabs(via.y)));
-        EXPECT_NEAR(g.z, via.z, 1e-12 * (1 + std::fabs(via.z)));
+        lv want, tol;
+        compose_oracle(g2, g1, want, tol);
+        using xq = __float128;
+        const xq d = 1 - ((xq)g2.x * g1.x + (xq)g2.y * g1.y + (xq)g2.z * g1.z);
+        const ld P0 = std::fabs(static_cast<ld>(d)) / std::sqrt((1 + dot(L(g2), L(g2))) * (1 + dot(L(g1), L(g1))));
+        const ld E = 12.04L * u;
+        ASSERT_GT(P0, E) << str(g2) << " then " << str(g1);
+        const auto t = [&](ld ti, ld wi, double vi) { return ti + E * (1 + std::fabs(wi)) / (P0 - E) + u * std::fabs(vi); };
+        EXPECT_LE(std::fabs(g.x - via.x), t(tol.x, want.x, via.x)) << str(g2) << " then " << str(g1);
+        EXPECT_LE(std::fabs(g.y - via.y), t(tol.y, want.y, via.y)) << str(g2) << " then " << str(g1);
+        EXPECT_LE(std::fabs(g.z - via.z), t(tol.z, want.z, via.z)) << str(g2) << " then " << str(g1);
     }
 }
 
@@ -813,7 +840,8 @@ TEST(FastMrp, ToMrpAgainstTheFormula) {
     EXPECT_EQ(h.z, 0);
     const vec3 s = fq::to_mrp({0x1p-1074, 0, 0x1p-1074, 0});  // subnormal: scaled, exact quarter turn's tan(pi/8)
     EXPECT_EQ(s.x, 0);
-    EXPECT_NEAR(s.y, 0.41421356237309503, 2 * u);  // sqrt2 - 1 = 1 / (sqrt2 + 1), within 4.5u relative (of 0.41)
+    const ld t8 = std::sqrt(2.0L) - 1;  // tan(pi/8) = sqrt2 - 1 = 1 / (sqrt2 + 1): 4.5u relative, as above
+    EXPECT_LE(std::fabs(s.y - t8), 4.5L * u * t8);
     for (const quat q : {quat{0, 0, 0, 0}, quat{kNaN, 0, 0, 0}, quat{1, 0, kInf, 0}})
         EXPECT_TRUE(refuses([&] { return fq::to_mrp(q); }, "to_mrp")) << str(q);
 }
@@ -917,13 +945,19 @@ TEST(FastMrp, ShadowSetIsTheSameRotation) {
             EXPECT_LE(std::fabs(q.w - ww), tw) << str(p);
         }
     }
-    // Extremes: no overflow or underflow in |p|^2.
+    // Extremes: no overflow or underflow in |p|^2. Against -p/|p|^2 of the doubles in
+    // long double (no overflow there), within the 4u relative above.
+    const auto shadow_ld = [](const vec3& p) {
+        const lv lp = L(p);
+        const ld n2 = dot(lp, lp);
+        return lv{-lp.x / n2, -lp.y / n2, -lp.z / n2};
+    };
     const vec3 a = fq::mrp_shadow({1e-300, 0, 0}), b = fq::mrp_shadow({1e300, -1e300, 0});
     EXPECT_EQ(a.x, -1e300);
-    EXPECT_NEAR(b.x, -5e-301, 1e-316);
-    EXPECT_NEAR(b.y, 5e-301, 1e-316);
+    EXPECT_LE(ratio(b, shadow_ld({1e300, -1e300, 0}), rel_tol(shadow_ld({1e300, -1e300, 0}), 4 * u)), 1) << str(b);
     const vec3 c = fq::mrp_shadow({1e-160, 1e-160, 1e-160});  // |p|^2 subnormal
-    EXPECT_NEAR(c.x, -1e160 / 3, 4 * u * 1e160 / 3);
+    EXPECT_LE(ratio(c, shadow_ld({1e-160, 1e-160, 1e-160}), rel_tol(shadow_ld({1e-160, 1e-160, 1e-160}), 4 * u)), 1)
+        << str(c);
     EXPECT_EQ(fq::mrp_shadow({0x1p-1074, 0, 0}).x, -kInf);  // -2^1074: beyond the doubles
     EXPECT_TRUE(refuses([] { return fq::mrp_shadow({0, 0, 0}); }, "mrp_shadow"));
     EXPECT_TRUE(refuses([] { return fq::mrp_shadow({-0.0, 0, 0}); }, "mrp_shadow"));
@@ -932,18 +966,28 @@ TEST(FastMrp, ShadowSetIsTheSameRotation) {
 
 TEST(FastMrp, RoundTripKeepsTheShadowConvention) {
     // to_mrp(from_mrp(p)) = p for |p| < 1 and the shadow for |p| > 1 (to_mrp
-    // returns |p| <= 1): within 8u relative per component (from_mrp's ~4u, to_mrp's
-    // 3u, of a well-conditioned map away from |p| = 1: only |p| <= 0.9 or >= 1.1
-    // are drawn).
+    // returns |p| <= 1), relative per component. to_mrp is scale-invariant, so
+    // from_mrp's common factor 1/d drops out: what it sees is [m (1 + a), 2 p_i (1 +
+    // b_i)] with |b_i| <= u (the division) and |a| <= em/|m| + u (from_mrp_oracle:
+    // plain path 3u n2/|m| + 2u, compensated 2u + O(u^2)). Its denominator |q| + |q0|
+    // (exactly 2, or 2 n2 for the shadow) then moves by the relative |m| a/d + 2 n2 b/d
+    // (resp. |m| a/d + 2b/d), the numerator by b_i, and to_mrp adds its own 4.5u.
+    // |p| <= 0.9 (n2 <= 0.81): plain path (n2 < 1/4) u + (2 + n2)/(1 + n2) u + 0.4u +
+    // 4.5u <= 7.9u, compensated u + 1.2u + 0.9u + 4.5u. |p| >= 1.1 (n2 in [1.21, 12]):
+    // plain (n2 > 4) u + (5 n2 - 2)/(n2 + 1) u + 0.4u + 4.5u <= 10.4u, compensated u +
+    // 1.2u + 0.9u + 4.5u; and the computed shadow compared with is itself within 4u:
+    // 14.4u. (Only |p| <= 0.9 or >= 1.1 is drawn: nearer |p| = 1 the map is
+    // ill-conditioned.)
     rng r{quatref::test::test_seed()};
     for (int n = 0; n < 2000; ++n) {
         const vec3 p = r.vec(-2, 2);
         const double len = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
         if (len > 0.9 && len < 1.1) continue;
         const vec3 back = fq::to_mrp(fq::from_mrp(p)), want = len < 1 ? p : fq::mrp_shadow(p);
-        EXPECT_NEAR(back.x, want.x, 8 * u * (std::fabs(want.x) + 0.1 * len)) << str(p);
-        EXPECT_NEAR(back.y, want.y, 8 * u * (std::fabs(want.y) + 0.1 * len)) << str(p);
-        EXPECT_NEAR(back.z, want.z, 8 * u * (std::fabs(want.z) + 0.1 * len)) << str(p);
+        const double k = (len < 1 ? 7.9 : 14.4) * u;
+        EXPECT_LE(std::fabs(back.x - want.x), k * std::fabs(want.x)) << str(p);
+        EXPECT_LE(std::fabs(back.y - want.y), k * std::fabs(want.y)) << str(p);
+        EXPECT_LE(std::fabs(back.z - want.z), k * std::fabs(want.z)) << str(p);
     }
 }
 
@@ -1086,14 +1130,18 @@ TEST(FastRates, ExtremeOperandsNoSpuriousOverflowOrUnderflow) {
     EXPECT_EQ(a.z, 0.5);
     // g.w overflows (1e310) but g_y (g.w) = 1e10 does not: y = 5e9, z = -5e-291, x = inf (the
     // exact 5e609 is beyond the doubles).
-    const vec3 b = fq::rodrigues_rate({1e300, 1e-300, 0}, {1e10, 0, 0});
+    // Each against its long-double oracle (exponent range 2^+-16382: no overflow)
+    // within rate_tol, the formula's 6u of the terms' magnitude times 1/2 or 1/4 (an
+    // infinite result must be the oracle's, beyond the doubles, exactly).
+    const vec3 bg{1e300, 1e-300, 0}, bw{1e10, 0, 0};
+    const vec3 b = fq::rodrigues_rate(bg, bw);
     EXPECT_TRUE(std::isinf(b.x) && b.x > 0);
-    EXPECT_NEAR(b.y, 5e9, 6 * u * 5e9);  // rate_tol: 6u of the terms' magnitude, halved
-    EXPECT_NEAR(b.z, -5e-291, 6 * u * 5e-291);  // (g x w)_z / 2 = -g_y w_x / 2
-    // Tiny rate, huge MRP: 1/4 ((1 - |p|^2) w + ...) with |p|^2 = 1e400.
-    const vec3 c = fq::mrp_rate({1e200, 0, 0}, {0, 1e-200, 0});
-    EXPECT_NEAR(c.y, -0.25e200, 6 * u * 0.5e200);  // (1 - 1e400) 1e-200 / 4, rate_tol
-    EXPECT_NEAR(c.z, 0.5, 6 * u * 1);              // 2 (p x w)_z / 4 = 2 (1e200 1e-200) / 4
+    EXPECT_LE(ratio(b, rodrigues_rate_oracle(bg, bw), rate_tol(bg, bw, 1, 0.5L)), 1) << str(b);  // y 5e9, z -5e-291
+    // Tiny rate, huge MRP: 1/4 ((1 - |p|^2) w + ...) with |p|^2 = 1e400: y = (1 - 1e400)
+    // 1e-200 / 4, z = 2 (p x w)_z / 4 = 2 (1e200 1e-200) / 4.
+    const vec3 cp{1e200, 0, 0}, cw{0, 1e-200, 0};
+    const vec3 c = fq::mrp_rate(cp, cw);
+    EXPECT_LE(ratio(c, mrp_rate_oracle(cp, cw), rate_tol(cp, cw, 1 - dot(L(cp), L(cp)), 0.25L)), 1) << str(c);
     EXPECT_EQ(c.x, 0);
     // Zero operands.
     const vec3 z = fq::rodrigues_rate({1e300, 1, 1}, {0, 0, 0}), y = fq::mrp_rate({0, 0, 0}, {1e-310, 0, 4e300});

@@ -221,7 +221,8 @@ INSTANTIATE_TEST_SUITE_P(EveryConvention, MutationControlConvention, testing::Ra
                          [](const testing::TestParamInfo<std::size_t>& i) { return conv::all().at(i.param).first; });
 
 // The known survivor is really wrong (not an artefact of a tight contract):
-// for |q| = 1 + 2^-24 it returns q itself, 2^28 ulps from q/|q| (budget: 4).
+// for |q| = 1 + 2^-24 it returns q itself, 2^28 ulps from q/|q| (budget: 4):
+// exactly, 0.5 (1 + 2^-24) - 0.5 = 2^-25 = 2^28 ulps of 0.5 (2^-53).
 TEST(MutationKnownSurvivor, NormalizeShortcutIsReallyWrong) {
     using prop::mutants::adapters::normalize_nearly_unit_unchanged;
     const double l = 1 + 0x1p-24;
@@ -229,7 +230,7 @@ TEST(MutationKnownSurvivor, NormalizeShortcutIsReallyWrong) {
     const vec::quat_d got = normalize_nearly_unit_unchanged::normalize(q);
     const vec::quat_d want = prop::mutants::adapters::base::normalize(q);
     EXPECT_EQ(want.w, 0.5);
-    EXPECT_GT(std::fabs(got.w - want.w) / 0x1p-53, 1e6) << "the mutant normalised after all";
+    EXPECT_EQ(got.w - want.w, 0x1p-25) << "the mutant normalised after all";
 }
 
 }  // namespace

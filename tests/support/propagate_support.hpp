@@ -155,12 +155,16 @@ inline std::string str(const step& s, double dt) {
 /// (3.5 |H| + 12.6) u |q| of the exact result (the derivation in propagate.hpp;
 /// the scalar's is the same with libm's sin and cos, also under 1 ulp), so they
 /// differ by at most twice that; plus, for subnormal products, the underflow
-/// of the four products of a component, 2^-1075 each, in each of the two.
+/// of the four products of a component, 2^-1075 each, in each of the two. The
+/// factor 1 + 2^-30 covers what that first-order bound leaves out, relative
+/// O(u (1 + |H|)) <= 2^-31 for the kernel's |H| <= 2^20 (the elements outside
+/// it are the scalar's bits: difference 0), and the dozen roundings of qn, hn
+/// and tol themselves (12u).
 inline ::testing::AssertionResult close_to_scalar(const f::quat& got, const f::quat& want, const step& s, double dt,
                                            std::size_t i) {
     const double qn = std::sqrt(s.q.w * s.q.w + s.q.x * s.q.x + s.q.y * s.q.y + s.q.z * s.q.z);
     const double hn = std::sqrt(s.w.x * s.w.x + s.w.y * s.w.y + s.w.z * s.w.z) * std::fabs(dt) / 2;
-    const double tol = 2 * (3.5 * hn + 12.6) * u * qn * (1 + 1e-6) + 4 * 0x1p-1074;
+    const double tol = 2 * (3.5 * hn + 12.6) * u * qn * (1 + 0x1p-30) + 4 * 0x1p-1074;
     const double d = std::max({std::fabs(got.w - want.w), std::fabs(got.x - want.x), std::fabs(got.y - want.y),
                                std::fabs(got.z - want.z)});
     if (d <= tol) return ::testing::AssertionSuccess();
