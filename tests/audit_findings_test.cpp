@@ -100,8 +100,17 @@ TEST(EulerJudge, ASameRotationInTheLibrarysRangesIsItsRangeConvention) {
     const std::vector<double> q = {c3 * c5 * c7 - s3 * s5 * s7, s3 * c5 * c7 + c3 * s5 * s7, c3 * s5 * c7 - s3 * c5 * s7,
                                    c3 * c5 * s7 + s3 * s5 * c7};
     const std::vector<double> canonical = {0.3, 0.5, 0.7}, shifted = {0.3 - pi, pi - 0.5, 0.7 - pi};
-    EXPECT_LT(euler_rotation_error("intrinsic_xyz", q, canonical, false), 8);
-    EXPECT_LT(euler_rotation_error("intrinsic_xyz", q, shifted, false), 16);
+    // q is R(0.3, 0.5, 0.7) rounded (the half angles are the doubles 0.3/2 etc.
+    // exactly), in u = 2^-53 of rotation angle: each (cos, sin) pair within 1 ulp
+    // (2u relative) each turns its factor by at most |cos sin| 4u = 2u, 4u of
+    // rotation: 12u; each component, two triple products (two roundings each)
+    // and a sum, is within 3u (|t1| + |t2|) of the exact one, normwise 3 sqrt2 u,
+    // 8.5u of rotation: 20.5u in all (euler_rotation_error's own 136-bit error is
+    // below 2^-60 u). shifted: each angle off by at most |pi - fl(pi)| = 1.11u plus
+    // the rounding of a difference in [2, 4) (2u), which turns the rotation by as
+    // much (R_i(a + e) = R_i(a) R_i(e)): 3 x 3.11u more, 29.9u.
+    EXPECT_LT(euler_rotation_error("intrinsic_xyz", q, canonical, false), 20.5);
+    EXPECT_LT(euler_rotation_error("intrinsic_xyz", q, shifted, false), 29.9);
     euler_function eigen_like;
     eigen_like.operation = "to_euler_intrinsic_xyz";
     eigen_like.canonical_ranges = false;
@@ -130,9 +139,15 @@ TEST(EulerJudge, AWrongRotationOrNaNIsNeverAConvention) {
     EXPECT_EQ(judge_euler_failure("intrinsic_zyx", q, {NAN, 0, 0}, 80, false, &lib), euler_failure::non_finite);
     // (pi, pi, pi) is the identity in intrinsic zyx ((a + pi, pi - b, c + pi) of (0, 0, 0)).
     EXPECT_EQ(judge_euler_failure("intrinsic_zyx", q, {pi, pi, pi}, 80, false, &lib), euler_failure::range_convention);
-    // A non-unit q stands for q / |q|; binary32 counts in 2^-24.
-    EXPECT_LT(euler_rotation_error("intrinsic_zyx", {2, 0, 0, 0}, {0, 0, 0}, false), 1e-30);
-    EXPECT_NEAR(euler_rotation_error("intrinsic_zyx", q, {0x1p-24, 0, 0}, true), 1, 1e-9);
+    // A non-unit q stands for q / |q|; binary32 counts in 2^-24. Exact: from_euler
+    // of (0, 0, 0) is 1 (cos 0, sin 0 exact in MPFR), 1* (.) [2, 0] = [2, 0] and
+    // atan2(0, 2) = 0: no rounding at all.
+    EXPECT_EQ(euler_rotation_error("intrinsic_zyx", {2, 0, 0, 0}, {0, 0, 0}, false), 0);
+    // A turn of 2^-24 about z measured in 2^-24: exactly 1 at 136 bits to within a few
+    // of its ulps (cos/sin of 2^-25, the product with 1, sqrt, atan2, the scaling by
+    // 2^24 exact), far inside the half ulp of 1 below (2^-54) and above (2^-53): the
+    // conversion to double rounds it to 1 exactly.
+    EXPECT_EQ(euler_rotation_error("intrinsic_zyx", q, {0x1p-24, 0, 0}, true), 1);
 }
 
 }  // namespace

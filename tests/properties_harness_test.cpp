@@ -24,9 +24,18 @@ using W = quatref::ref::bin_real_t<60>;
 W norm_of(const prop::quat_in& q) { return quatref::ref::norm(quatref::ref::quat<W>{W(q.w), W(q.x), W(q.y), W(q.z)}); }
 
 // ---- generators --------------------------------------------------------------------
-// A unit quaternion made in double: each of its four components is within a
-// few roundings of exact (sqrt, sin/cos within 1 ulp, a product), so |q| is
-// 1 within 2^-50.
+// A unit quaternion made in double is 1 within 2^-50 = 8u (u = 2^-53; sin and
+// cos within 1 ulp = 2u relative, the C library's bound of vectors/README.md;
+// first order, the O(u^2) terms far below the 0.5u left). By kind:
+//  - uniform: components a cos t1, a sin t1, b sin t2, b cos t2 with a^2 + b^2
+//    = 1 exactly (1 - u1 is exact): sqrt u, sin/cos 2u, the product u, so each
+//    within 4u relative: | |q|^2 - 1 | <= 8u, | |q| - 1 | <= 4u;
+//  - a direction n (c = 1 - 2 f exact, c^2 u, 1 - c^2 u, sqrt u, cos/sin 2u,
+//    products u): | |n|^2 - 1 | <= u c^2 + 9u (1 - c^2) <= 9u;
+//  - angle d or pi - d: (cos, sin) 2u relative each (4u on their squares),
+//    s n_i one product (2u on its square): | |q|^2 - 1 | <= 4u w^2 + (4 + 9 + 2)u s^2
+//    <= 15u, | |q| - 1 | <= 7.5u; exactly 0 or pi (w, s = 1, 0 or 0, 1): |n|'s 4.5u.
+// The largest, 7.5u, is below 8u = 2^-50.
 RC_GTEST_PROP(Generators, RotationsAreUnitToRounding, ()) {
     const auto q = *gen::rotation();
     RC_ASSERT(abs(norm_of(q) - W(1)) <= ldexp(W(1), -50));
@@ -45,14 +54,17 @@ RC_GTEST_PROP(Generators, VectorsAreNonZero, ()) {
     RC_ASSERT(v.x != 0 || v.y != 0 || v.z != 0);
 }
 
-// The tied pair is the largest in magnitude and within 3 ulps.
+// The tied pair is the largest in magnitude and within 3 ulps: the generator
+// steps b from a by at most three nextafter steps, each of one ulp of the
+// larger of its two ends, so |a - b| <= 3 ulp(max(a, b)) (a step across a
+// binade, e.g. from 1 - 2^-53 up to 1 + 2^-51, is larger than 3 ulp(a)).
 RC_GTEST_PROP(Generators, ShepperdBoundaryPairsAreTiedLargest, ()) {
     const auto c = *gen::shepperd_boundary_matrix();
     const double a[4] = {std::fabs(c.q.w), std::fabs(c.q.x), std::fabs(c.q.y), std::fabs(c.q.z)};
     int i = c.branch, j = -1;
     for (int k = 0; k < 4; ++k)
         if (k != i && (j < 0 || a[k] > a[j])) j = k;
-    RC_ASSERT(std::fabs(a[i] - a[j]) <= 3 * std::ldexp(1.0, std::ilogb(a[i]) - 52));
+    RC_ASSERT(std::fabs(a[i] - a[j]) <= 3 * std::ldexp(1.0, std::ilogb(std::fmax(a[i], a[j])) - 52));
     for (int k = 0; k < 4; ++k)
         if (k != i && k != j) RC_ASSERT(a[k] < std::min(a[i], a[j]));
 }
@@ -68,7 +80,12 @@ RC_GTEST_PROP(Generators, PerturbedMatricesRespectTheirBound, ()) {
             s += d * d;
         }
     RC_ASSERT(sqrt(s) <= W(c.perturbation));
-    RC_ASSERT(c.perturbation <= 3 * 0x1p-6 + 0x1p-40);
+    // The largest stated bound: nine entries e 2^-k with |e| < 1 and k >= 6 give
+    // ||eps E||_F < 3 2^-6 (a double; the rounding of the 200-bit sqrt to double is
+    // monotone, so at most 3 2^-6); plus 6 input_u = 6 2^-53 (the sum, 3 2^-6 + 6 2^-53,
+    // is a double: rounding it is exact), then one nextafter up, one ulp of a value in
+    // [2^-5, 2^-4): 2^-57.
+    RC_ASSERT(c.perturbation <= 3 * 0x1p-6 + 6 * 0x1p-53 + 0x1p-57);
 }
 
 // ---- reports ---------------------------------------------------------------------------

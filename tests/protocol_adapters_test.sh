@@ -5,7 +5,8 @@
 # (ADAPTER: scipy, threejs, glmatrix-float32, glmatrix-array). It catches the
 # adapter's layout mistakes (storage order, product order, row- vs column-major
 # matrices), not the library's accuracy: every expected answer is exact or
-# checked to 1e-6. It also checks the protocol's framing (tools/PROTOCOL.md):
+# checked to the derived bound of its operation in the adapter's format (below,
+# TOL). It also checks the protocol's framing (tools/PROTOCOL.md):
 # the "hello NAME VERSION" greeting, "unsupported" for an operation the
 # adapter does not implement, a trailing \r ignored, one answer per request,
 # exit on "quit" and on end of input; and that a malformed request (a number
@@ -45,7 +46,24 @@ QZ = "0x0p+0 0x0p+0 %s %s" % (S, S)
 I, J, K, ONE = "0x1p+0 0x0p+0 0x0p+0 0x0p+0", "0x0p+0 0x1p+0 0x0p+0 0x0p+0", "0x0p+0 0x0p+0 0x1p+0 0x0p+0", "0x0p+0 0x0p+0 0x0p+0 0x1p+0"
 RZ = "0x0p+0 -0x1p+0 0x0p+0 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0"  # row-major R(QZ): x -> y
 
-# (request, check): check is a list of expected numbers (tolerance 1e-6, "pm" allows -q), or a word.
+# (request, check): check is a list of expected numbers (within TOL[operation] U, "pm" allows -q), or a word.
+#
+# The bounds. U is the adapter's unit roundoff: 2^-24 for glmatrix-float32 (its
+# Float32Array rounds every stored value to float), 2^-53 for the others (double).
+# Every quaternion below is a basis quaternion (products of 0 and +-1: exact, but
+# scipy normalises, so the product's budget is kept) or QZ, whose components S =
+# fl(sqrt(1/2)) (to float for glmatrix-float32) make it a quarter turn about z that
+# is unit to 2U (2 S^2 = 1 + 2e, |e| <= U). A right answer is then within its
+# operation's budget (vectors/README.md, in U: product 4.03125 normwise, rotate 15,
+# to_matrix 12, from_matrix 16 of rotation, i.e. 8 per quaternion component, and
+# from_euler 40 of rotation and 19.2 of norm, 39.2 per component) plus what the
+# non-unit input moves it by (through gradients <= 4: 8U) plus the rounding of the
+# expected double (U/2 of a value <= pi/2 for U = 2^-53: 1U); to_euler at b = 0 (far
+# from lock) 80 of rotation, which bounds each angle's error there (the Euler rates at
+# b = 0 are at most the rotation rate); to_mrp 5 relative of |p| <= 1.
+TOL = {"product": 4.03125 + 9, "rotate": 15 + 9, "to_matrix": 12 + 9, "from_matrix": 8 + 9,
+       "from_euler": 39.2 + 9, "to_euler": 80 + 9, "to_mrp": 5 + 9}
+U = 2.0 ** -24 if adapter == "glmatrix-float32" else 2.0 ** -53
 cases = [
     ("product %s %s" % (I, J), [0, 0, 1, 0]),          # i j = k
     ("product %s %s" % (J, I), [0, 0, -1, 0]),         # j i = -k: the operand order
@@ -112,8 +130,10 @@ for (req, want), got in zip(cases, answers):
             nums = [float.fromhex(x) for x in words[1:]] if words[0] == "ok" else None
         except ValueError:
             nums = None
+        op = req.split(" ")[0]
+        tol = TOL[next(k for k in TOL if op.startswith(k))] * U
         def close(v):
-            return nums is not None and len(nums) == len(v) and all(abs(a - b) <= 1e-6 for a, b in zip(nums, v))
+            return nums is not None and len(nums) == len(v) and all(abs(a - b) <= tol for a, b in zip(nums, v))
         ok = close(w) or (pm and close([-x for x in w]))
     if not ok:
         failures.append("%s -> %r, want %r" % (req.rstrip("\r"), got, want))

@@ -559,6 +559,11 @@ def _dispatch(op, conv, x):
             nv = _norm(v)
             out = [l0] + [phi * mf(e) / nv if e else Q0 for e in v]
         mag = mpmath.sqrt(mf(l0) ** 2 + mf(phi) ** 2)
+        # Which side of 1 |log a| is on (the scale is max(1, |log a|)): mag is within a
+        # few dozen ulps at mp.prec of it (l0 and phi a few each, the squares, sum and
+        # square root one each), far inside the gap 2^(-prec/2), so a side decided
+        # outside the gap is right; a decision margin, wider than needed, which leaves
+        # the cases nearer 1 undecided rather than deciding them wrong.
         gap = mpf(2) ** (-mp.prec // 2)
         scale = Q1 if mag < 1 - gap else (mag if mag > 1 + gap else ('undecided', '|log a| = 1 to working precision'))
         return 'valid', {'q': out}, scale

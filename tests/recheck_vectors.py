@@ -169,7 +169,10 @@ class Value:
         if not mpmath.isfinite(v2) or not mpmath.isfinite(v1):
             raise Undecided('non-finite intermediate')
         if v2 != 0 and abs(mpmath.log(abs(v2), 2)) > HUGE_BITS:
-            # e.g. e^w for w = -2^24: far outside both formats, yet its digits are defined
+            # e.g. e^w for w = -2^24: far outside both formats, yet its digits are defined.
+            # 2^-100 is a gate, not an error bound (_rounded_huge bounds the error by
+            # |m2 - m1| itself): two evaluations 2^-100 apart could not decide 44 digits
+            # (146 bits) anyway, so it refuses only values that are unstable.
             if v1 == 0 or mpmath.sign(v1) != mpmath.sign(v2) or abs(v1 / v2 - 1) > mpf2(-100):
                 raise Undecided('unstable value beyond every exponent range')
             self.huge = True
@@ -211,8 +214,13 @@ class Value:
             m2, m1 = (v2 / mpmath.mpf(10) ** e, v1 / mpmath.mpf(10) ** e)
         if not 1 <= m2 < 10:
             raise Undecided('decimal exponent of a huge value')
+        # The mantissas at W = prec + 94 bits: 10^e by at most 2 log2|e| + 2 < 64
+        # roundings (|e| < 2^31) and the division, 65 2^-W relative each, so |m2 - m1|
+        # bounds (v2 - v1)/10^e to 130 2^-W m2, and Value's bound on v2 (|v2 - v1| +
+        # |v2| 2^-p1) carries over as |m2 - m1| + m2 (2^-p1 + 195 2^-W), with 195 2^-W <
+        # 2^-(p1 + 80) (prec >= p1).
         m2q = mpf_to_q(m2)
-        err = abs(m2q - mpf_to_q(m1)) + m2q * _pow(2, -self.p1 + 8)
+        err = abs(m2q - mpf_to_q(m1)) + m2q * (_pow(2, -self.p1) + _pow(2, -self.p1 - 80))
         r1, r2 = round_rat(m2q - err, fmt), round_rat(m2q + err, fmt)
         if r1 != r2:
             raise Undecided('huge value within a rounding boundary')
@@ -422,10 +430,14 @@ class Checker:
                 self.dis.append(('canonical: angle in [0, pi]', alt['exact']['angle'], 'out of range'))
             if op == 'to_axis_angle' and x['angle'][0] == 0 and x['axis'] != [1, 0, 0]:
                 self.dis.append(('canonical: axis (1, 0, 0) at angle 0', alt['exact']['axis'], '(1, 0, 0)'))
-            # (the components are 44-digit roundings: a tolerance of 1e-42 relative)
-            if op == 'to_mrp' and sum(e * e for e in x['p']) > 1 + mpq(1, 10 ** 42):
+            # The components are 44-digit roundings, each within h = 5e-44 relative of the
+            # exact one (half a unit of the 44th digit of a mantissa in [1, 10)), so |p|^2 <= 1
+            # is stored as at most (1 + h)^2; |r|^2 <= pi^2 as at most (1 + h)^2 pi^2, against
+            # PI44 = pi (1 +- h): at most ((1 + h) / (1 - h))^2 PI44^2.
+            h = mpq(5, 10 ** 44)
+            if op == 'to_mrp' and sum(e * e for e in x['p']) > (1 + h) ** 2:
                 self.dis.append(('canonical: |p| <= 1', alt['exact']['p'], 'out of range'))
-            if op == 'to_rotation_vector' and sum(e * e for e in x['r']) > pi * pi * (1 + mpq(1, 10 ** 42)):
+            if op == 'to_rotation_vector' and sum(e * e for e in x['r']) > pi * pi * ((1 + h) / (1 - h)) ** 2:
                 self.dis.append(('canonical: |r| <= pi', alt['exact']['r'], 'out of range'))
         if 'euler' in op and not op.startswith('from_') and 'exact' in t:
             x = [mpq(*Decimal(s).as_integer_ratio()) for s in t['exact']['angles']]

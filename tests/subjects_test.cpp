@@ -209,15 +209,15 @@ TYPED_TEST(BothSubjects, ProductOfUnitsIsHamilton) {
     EXPECT_EQ(ok(s, "product", {{1, 2, 3, 4}, {5, 6, 7, 8}})[0], (std::vector<double>{-60, 12, 30, 24}));
 }
 
-TYPED_TEST(BothSubjects, NormalizeIsWithinOneUlp) {
+TYPED_TEST(BothSubjects, NormalizeIsCorrectlyRounded) {
     // |(0,3,0,4)|^2 = 25 and sqrt(25) = 5 are exact, so each component is one
-    // correctly rounded division 3/5, 4/5: within 0.5 ulp of 0.6 and 0.8, i.e.
-    // equal to the nearest doubles 0.6 and 0.8; 1 ulp allowed.
+    // correctly rounded division 3/5, 4/5 (both subjects divide by |q|): within
+    // 0.5 ulp of 0.6 and 0.8, i.e. equal to the nearest doubles 0.6 and 0.8.
     const auto q = ok(*this->s, "normalize", {{0, 3, 0, 4}})[0];
     EXPECT_EQ(q[0], 0);
-    EXPECT_LE(ulp_distance(q[1], 0.6), 1u) << q[1];
+    EXPECT_EQ(ulp_distance(q[1], 0.6), 0u) << q[1];
     EXPECT_EQ(q[2], 0);
-    EXPECT_LE(ulp_distance(q[3], 0.8), 1u) << q[3];
+    EXPECT_EQ(ulp_distance(q[3], 0.8), 0u) << q[3];
 }
 
 TYPED_TEST(BothSubjects, InverseOfADyadicQuaternionIsExact) {
@@ -234,8 +234,10 @@ TYPED_TEST(BothSubjects, QuarterTurnAboutZMapsXToY) {
     // R10 = 1 up to the two roundings of 1/|q|^2 and the product, <= 2u + O(u^2).
     // rotate: naive q [0,x] q* gives (0, 2 fl(s^2), 0) exactly as R10 (<= 3u);
     // the reference's q [0,x] q^-1 has one more rounding per term (<= 3u + O(u^2)).
-    // Tolerance 4u on every component, R x = first column of R.
-    const double s = std::sqrt(0.5), tol = 4 * u;
+    // Tolerance 3u on every component, R x = first column of R (the O(u^2) cannot
+    // count: every value compared is a sum or difference of doubles near 1/2 or 1,
+    // on a grid of u/4).
+    const double s = std::sqrt(0.5), tol = 3 * u;
     const auto m = ok(*this->s, "to_matrix", {{s, 0, 0, s}})[0];
     EXPECT_NEAR(m[0], 0, tol);  // R00
     EXPECT_NEAR(m[3], 1, tol);  // R10
@@ -428,30 +430,40 @@ TEST_F(Naive, AcosLosesSmallAngles) {
     // q = (1, 5e-11, 0, 0): the rotation by 2 atan2(5e-11, 1) = 1e-10 (to
     // relative 1e-21) about x; |q|^2 = 1 + 2.5e-21 rounds to 1, so q is unit in
     // double. Naive: acos(w) = acos(1) = 0, angle 0. Reference: 2 atan2(|v|, w),
-    // atan2 within 1 ulp (glibc), doubling exact: within 1 ulp of fl(1e-10)
-    // (= 2 fl(5e-11)); 2 ulps allowed.
+    // atan2 within 1 ulp (glibc) of atan(x) = x (1 - 8e-22), x = fl(5e-11) = |v|
+    // (the square root of a rounded square is exact; normalising by |q| = 1 and the
+    // product with the identity are exact), doubling exact: within 1 ulp (and
+    // 2e-5 ulp) of 2x = fl(1e-10), a double: at most 1 ulp apart.
     const std::vector<double> q{1, 5e-11, 0, 0}, one{1, 0, 0, 0};
     EXPECT_EQ(ok(*s, "to_axis_angle", {q})[1][0], 0);
-    EXPECT_LE(ulp_distance(ok(*ref, "to_axis_angle", {q})[1][0], 1e-10), 2u);
+    EXPECT_LE(ulp_distance(ok(*ref, "to_axis_angle", {q})[1][0], 1e-10), 1u);
     EXPECT_EQ(ok(*s, "angle_between", {one, q})[0][0], 0);
-    EXPECT_LE(ulp_distance(ok(*ref, "angle_between", {one, q})[0][0], 1e-10), 2u);
+    EXPECT_LE(ulp_distance(ok(*ref, "angle_between", {one, q})[0][0], 1e-10), 1u);
 }
 
 TEST_F(Naive, SlerpAboveTheCutoffIsNlerp) {
     // b = rotation by theta = 2 atan2(sin .03, cos .03) ~ 0.06 about z; a = 1;
     // dot = cos(.03) = 0.99955 > 0.9995, so naive takes normalised lerp, whose
     // angle at t is 2 atan2(t sin h, 1 - t + t cos h), h = theta/2. At t = 1/4
-    // that is 8.438e-7 rad short of t theta (evaluated in high precision; the
-    // double evaluation here adds ~1e-16). Reference: normalize, log, scale, exp
-    // and two products, each step within 1 ulp (libm) or 0.5 ulp, on values of
-    // size <= 1: its angle (measured by angle_about_z, itself within ~2u) is off
-    // by a few u; 32u = 3.6e-15 allowed, eight orders of magnitude below naive.
+    // that is 8.4379746289498e-7 rad short of t theta (evaluated at 300 bits on
+    // these doubles b). The double evaluation here: want's atan2 within 1 ulp of
+    // 0.03 (u/32), times 1/2; the lerp's w = 1 + t (c - 1) one rounding (c - 1
+    // exact, t a power of two), the normalisation two divisions (their common
+    // factor does not turn the pair), so the pair (w, z) is off by relative 2.5u,
+    // which turns atan2 by |sin cos| 2.5u <= 0.019u, and atan2's 1 ulp of 0.0075
+    // (u/128): doubled 0.054u; in all < 0.07u = 8e-18.
+    // Reference: on these small angles its errors are relative ones of angles
+    // <= 0.03 or turns of pairs by |sin cos| <= 0.03 times their relative errors:
+    // b's normalisation (the common factor cancels; two divisions u) and atan2 of
+    // the half angle 0.09u, the quotient and product 0.06u, times t = 1/4 exact:
+    // 0.04u; exp's cos (u) and sin, quotient, product (4u) turn the pair by
+    // 0.0075 x 6u = 0.045u; the final product by 1 and angle_about_z's atan2
+    // (u/128): 0.09u doubled = 0.18u, and want's 0.016u: < 0.2u.
     const std::vector<double> a{1, 0, 0, 0}, b{std::cos(0.03), 0, 0, std::sin(0.03)};
     const double want = 0.25 * angle_about_z(b);
     const double naive_err = want - angle_about_z(ok(*s, "slerp", {a, b, {0.25}})[0]);
-    EXPECT_GT(naive_err, 8.43e-7);
-    EXPECT_LT(naive_err, 8.45e-7);
-    EXPECT_NEAR(angle_about_z(ok(*ref, "slerp", {a, b, {0.25}})[0]), want, 32 * u);
+    EXPECT_NEAR(naive_err, 8.4379746289498195e-7, 8e-18);
+    EXPECT_NEAR(angle_about_z(ok(*ref, "slerp", {a, b, {0.25}})[0]), want, 0.2 * u);
 }
 
 TEST_F(Naive, HalfTurnAxisIsNotCanonicalised) {
@@ -504,10 +516,11 @@ TEST_P(LibrarySubject, MatricesRowMajorBothWays) {
 
 TEST_P(LibrarySubject, HalfTurnAxisAngle) {
     // (0,0,0,1): half turn about z. The angle is 2 atan2(1, 0) or 2 acos(0): the C
-    // library's pi/2 within 1 ulp (2u relative), doubled exactly: within 2u pi of pi.
+    // library's pi/2 within 1 ulp (2^-52 = 2u in [1, 2)), doubled exactly: within 4u
+    // of pi, and fl(pi) = std::numbers::pi is within 1.1u of pi: 5.1u.
     const values r = ok(*s, "to_axis_angle", {{0, 0, 0, 1}});
     EXPECT_EQ(r[0], (std::vector<double>{0, 0, 1}));
-    EXPECT_NEAR(r[1][0], std::numbers::pi, 2 * u * std::numbers::pi);
+    EXPECT_NEAR(r[1][0], std::numbers::pi, 5.1 * u);
 }
 
 TEST_P(LibrarySubject, OperationsTheLibraryLacksAreNotAvailable) {
