@@ -234,7 +234,7 @@ quatref_add_test(audit_findings_test LABEL integration SOURCES audit_findings_te
 target_compile_definitions(audit_findings_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME cli.audit_exec_probes_the_wire_and_refuses_bad_usage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/audit_cli_test.sh $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
-# (about 25 s; under ASan + UBSan about 500 s: the level-2 laws in multiprecision are 20 times slower there)
+# (about 25 s; under ASan + UBSan 386 s before its level-2 laws ran at 100 cases)
 set_tests_properties(cli.audit_exec_probes_the_wire_and_refuses_bad_usage PROPERTIES LABELS cli TIMEOUT 1500 SKIP_RETURN_CODE 77)
 add_test(NAME cli.version_names_the_formats COMMAND sh -c "\"$0\" --version | grep -q 'vector format 1'" $<TARGET_FILE:quatref_cli>)
 add_test(NAME cli.each_command_has_its_help

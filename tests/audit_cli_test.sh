@@ -67,8 +67,10 @@ echo '{"format": "something-else"}' > "$out/bad.json"
 level2_libraries=no
 if "$quatref" audit --list | grep -q "^ceres .*available$" && "$quatref" audit --list | grep -q "^kdl .*available$"; then
     level2_libraries=yes
-    "$quatref" audit --lib kdl --lib ceres --level 2 --count 40 --out "$out/l2both" >/dev/null 2>"$out/err" || fail "level 2, two libraries: $(cat "$out/err")"
-    "$quatref" audit --lib ceres --level 2 --count 40 --out "$out/l2one" >/dev/null 2>"$out/err" || fail "level 2, one library: $(cat "$out/err")"
+    # (100 cases per law, not level 2's 10^4: what is compared here is the
+    # shard plan, not the laws; under the sanitizers 10^4 took 6 minutes.)
+    QUATREF_PROPERTY_CASES=100 "$quatref" audit --lib kdl --lib ceres --level 2 --count 40 --out "$out/l2both" >/dev/null 2>"$out/err" || fail "level 2, two libraries: $(cat "$out/err")"
+    QUATREF_PROPERTY_CASES=100 "$quatref" audit --lib ceres --level 2 --count 40 --out "$out/l2one" >/dev/null 2>"$out/err" || fail "level 2, one library: $(cat "$out/err")"
     python3 - "$out/l2both/audit.json" "$out/l2one/audit.json" <<'PY' || fail "level 2: ceres's report differs when audited with kdl"
 import json, sys
 both = {l["name"]: l for l in json.load(open(sys.argv[1]))["libraries"]}

@@ -44,7 +44,12 @@ gate_fails fast rotate_bias_4u "regression: rotate .* \*: worst "
 under_budget fast rotate_bias_4u fast.tsv
 gate_fails fast slerp_bias_8u "regression: slerp .* \*: worst "
 under_budget fast slerp_bias_8u fast.tsv
-gate_fails fast-batch to_matrix_bias_8u "regression: to_matrix .* \*: worst "
+# fast-batch's baseline is its ISA's (the portable kernels run on every CPU):
+# the same mutant is caught there by check.
+QUATREF_FAST_ISA=portable QUATREF_MUTANT=fast-batch:to_matrix_bias_8u "$quatref" check --impl fast-batch --quiet \
+    --baseline "$src/impl/baselines/fast-batch-portable.tsv" >"$out/log" 2>&1
+s=$?
+[ $s -eq 1 ] && grep -q "^regression: to_matrix" "$out/log" || { cat "$out/log"; fail "fast-batch:to_matrix_bias_8u: check exited $s"; }
 gate_fails fast product_reversed "unexpected: .* product .*> budget"
 # The mutation is refused when unknown, naming those it knows.
 QUATREF_MUTANT=fast:no_such "$quatref" gate --no-audit >"$out/log" 2>&1

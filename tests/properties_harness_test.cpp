@@ -158,4 +158,25 @@ TEST(PropertyOptions, LevelAndSeedFromTheEnvironment) {
     EXPECT_EQ(o.seed, 1u);
 }
 
+TEST(PropertyOptions, CasesFromTheEnvironment) {
+    // The sanitizer stage of .ci/run runs the laws at QUATREF_PROPERTY_CASES=20
+    // (so this test keeps and restores what the environment had).
+    const char* had = std::getenv("QUATREF_PROPERTY_CASES");
+    const std::string kept = had ? had : "";
+    unsetenv("QUATREF_PROPERTY_CASES");
+    EXPECT_EQ(prop::options_from_environment().cases, 0);
+    setenv("QUATREF_PROPERTY_CASES", "20", 1);
+    auto o = prop::options_from_environment();
+    EXPECT_EQ(o.cases, 20);
+    auto s = quatref::vec::make_builtin_subject("fast");
+    o.only = {"product_associative"};
+    EXPECT_EQ(law_of(prop::run_on_subject(*s, o), "product_associative").cases, 20);
+    for (const char* bad : {"0", "-3", "12x", "100000001"}) {
+        setenv("QUATREF_PROPERTY_CASES", bad, 1);
+        EXPECT_THROW(prop::options_from_environment(), std::invalid_argument) << bad;
+    }
+    if (had) setenv("QUATREF_PROPERTY_CASES", kept.c_str(), 1);
+    else unsetenv("QUATREF_PROPERTY_CASES");
+}
+
 }  // namespace

@@ -34,24 +34,22 @@ struct target {
 /// The reference run at its own precision (run_on_reference), not a built-in subject.
 bool is_backend(const std::string& subject) { return subject == "reference-mpfr" || subject == "reference-cpp_bin_float"; }
 
-/// Runs every law of a target once (all tests of the target share the run)
-/// and returns the result of one law.
-const prop::law_result& result_of(const target& t, const std::string& law) {
-    static std::map<std::string, std::vector<prop::law_result>> runs;
-    auto it = runs.find(t.label());
-    if (it == runs.end()) {
-        const auto o = prop::options_from_environment();
-        std::vector<prop::law_result> r;
-        if (is_backend(t.subject)) {
-            r = prop::run_on_reference(t.subject.substr(10), t.conv, o);
-        } else {
-            auto s = vec::make_builtin_subject(t.subject);
-            r = prop::run_on_subject(*s, o);
-        }
-        it = runs.emplace(t.label(), std::move(r)).first;
+/// The result of one law on a target. CTest runs each test in its own
+/// process, so each runs its own law only (running every law of the target and
+/// keeping one cost each process 43 times the work: about 2.8 s instead of
+/// 0.07 s per test under AddressSanitizer).
+prop::law_result result_of(const target& t, const std::string& law) {
+    auto o = prop::options_from_environment();
+    o.only = {law};
+    std::vector<prop::law_result> r;
+    if (is_backend(t.subject)) {
+        r = prop::run_on_reference(t.subject.substr(10), t.conv, o);
+    } else {
+        auto s = vec::make_builtin_subject(t.subject);
+        r = prop::run_on_subject(*s, o);
     }
-    for (const auto& r : it->second)
-        if (r.name == law) return r;
+    for (auto& x : r)
+        if (x.name == law) return x;
     throw std::logic_error("no law " + law);
 }
 
@@ -77,7 +75,7 @@ std::vector<case_> cases() {
 class Laws : public testing::TestWithParam<case_> {};
 
 TEST_P(Laws, Hold) {
-    const auto& r = result_of(GetParam().t, GetParam().law);
+    const prop::law_result r = result_of(GetParam().t, GetParam().law);
     if (!GetParam().t.complete && r.st == prop::law_result::status::skipped) GTEST_SKIP() << r.message;
     ASSERT_NE(r.st, prop::law_result::status::skipped) << r.message;
     EXPECT_EQ(r.st, prop::law_result::status::passed) << r.message;

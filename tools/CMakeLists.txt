@@ -128,12 +128,18 @@ add_library(quatref_audit STATIC audit/fingerprint.cpp audit/fingerprint_euler.c
 target_include_directories(quatref_audit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/audit)
 target_link_libraries(quatref_audit PUBLIC quatref::vectors quatref::subjects quatref::properties PRIVATE quatref_warnings)
 
-add_executable(quatref_cli quatref_main.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp cmd_props.cpp cmd_audit.cpp
+add_executable(quatref_cli quatref_main.cpp cli_options.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp cmd_props.cpp cmd_audit.cpp
   subject_options.cpp)
 set_target_properties(quatref_cli PROPERTIES OUTPUT_NAME quatref)
 target_compile_definitions(quatref_cli PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QUATREF_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(quatref_cli PRIVATE quatref::reference_verify quatref::vectors quatref::subjects quatref::properties quatref_audit quatref_audit_render
   quatref_warnings)
+# The generator alone (`quatref-gen gen ...`): what .ci/run builds at -O0 with
+# both compilers to check that it writes the committed vectors byte for byte.
+add_executable(quatref_gen quatref_gen_main.cpp cli_options.cpp cmd_gen.cpp)
+set_target_properties(quatref_gen PROPERTIES OUTPUT_NAME quatref-gen)
+target_compile_definitions(quatref_gen PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(quatref_gen PRIVATE quatref::vectors quatref_warnings)
 # Installed, `quatref check` needs `--vectors <prefix>/share/quatref/vectors`
 # (its default is this source tree's vectors/).
 install(TARGETS quatref_cli)

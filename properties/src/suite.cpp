@@ -29,6 +29,16 @@ run_options options_from_environment() {
         if (errno || *end || *s == '-') throw std::invalid_argument(std::string("QUATREF_PROPERTY_SEED must be a decimal integer, not '") + s + "'");
         o.seed = v;
     }
+    // QUATREF_PROPERTY_CASES=N: N cases per law before the cost divisor (the
+    // sanitizer stage of .ci/run runs the laws so, at a fraction of level 1).
+    if (const char* s = std::getenv("QUATREF_PROPERTY_CASES"); s && *s) {
+        char* end = nullptr;
+        errno = 0;
+        const long v = std::strtol(s, &end, 10);
+        if (errno || *end || v < 1 || v > 100000000)
+            throw std::invalid_argument(std::string("QUATREF_PROPERTY_CASES must be an integer from 1 to 10^8, not '") + s + "'");
+        o.cases = static_cast<int>(v);
+    }
     return o;
 }
 

@@ -537,6 +537,9 @@ json library_run::finish() {
     prop::run_options po;
     po.level = o.props_level;
     po.seed = 1;
+    // QUATREF_PROPERTY_CASES, as for every run of the laws (the audit CLI test
+    // runs its level-2 audits so under the sanitizers).
+    po.cases = prop::options_from_environment().cases;
     // (A binary32 library gets binary32 inputs and float's u: properties/README.md.)
     const std::vector<prop::law_result> laws = prop::run_on_subject(s, po);
     json lj = json::array();

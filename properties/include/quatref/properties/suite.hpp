@@ -28,8 +28,9 @@ struct run_options {
 };
 
 /// Level and seed from QUATREF_LEVEL (1 or 2) and QUATREF_PROPERTY_SEED
-/// (decimal); level 2 without a seed takes one from the clock. Bad values throw
-/// std::invalid_argument naming the variable.
+/// (decimal), cases from QUATREF_PROPERTY_CASES (1..10^8, before each law's
+/// cost divisor); level 2 without a seed takes one from the clock. Bad values
+/// throw std::invalid_argument naming the variable.
 run_options options_from_environment();
 
 struct law_result {
