@@ -37,6 +37,9 @@ quatref_add_test(reference_strict_scalar_test LABEL unit
 add_test(NAME cli.selftest_passes COMMAND quatref_cli selftest --cases 50)
 add_test(NAME cli.gate_passes COMMAND quatref_cli gate)
 # Exit status 2 exactly (not a crash, not 1 = "a check failed").
+# CI's skip gate (tools/skip-report --allowed, .ci/allowed-skips) on a made-up run.
+add_test(NAME cli.skip_report_names_unexpected_skips COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skip_report_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.skip_report_names_unexpected_skips PROPERTIES LABELS cli)
 # The gate can fail, and names why: mutants of fast under and over the budgets (issue 17).
 add_test(NAME cli.gate_fails_on_mutants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_mutants_test.sh
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})

@@ -176,6 +176,12 @@ int cmd_gate(int argc, char** argv) {
         std::fflush(stdout);
         const audit_run r = run_audits(todo, ao, audit_out.string());
         if (!skipped.empty()) std::printf("not available here:\n%s", skipped.c_str());
+        // In CI (CI=true) every library tools/bootstrap installs must be there:
+        // one that is not would silently drop its audit (issue 17).
+        if (const char* ci = std::getenv("CI"); !skipped.empty() && ci != nullptr && std::string(ci) == "true") {
+            std::printf("audit: UNEXPECTED: CI=true and libraries are not available (tools/bootstrap installs them all)\n");
+            ok = false;
+        }
         const bool good = r.status == 0 && r.unconfirmed == 0;
         std::printf("audit: %s\n", good ? "every recorded finding reproduced" : r.status ? "FAILED to run" : "UNEXPECTED: recorded findings did not reproduce");
         ok &= good;
