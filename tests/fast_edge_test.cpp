@@ -22,6 +22,7 @@
 // quatref::test::test_seed(); replay with QUATREF_SEED=<printed seed>.
 #include <quatref/fast/operations.hpp>
 
+#include "splitmix64.hpp"
 #include "test_seed.hpp"
 
 #include <gtest/gtest.h>
@@ -311,12 +312,7 @@ template <class F>
 // ---- SplitMix64 ------------------------------------------------------------------
 struct SplitMix64 {
     std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
+    std::uint64_t next() { return quatref::ref::splitmix64_next(state); }
     /// Uniform in [-1, 1) with 53 random bits.
     double uniform() { return static_cast<double>(next() >> 11) * 0x1p-52 - 1; }
     /// Uniform in the unit 4-ball minus a small core (rejection): a non-unit q

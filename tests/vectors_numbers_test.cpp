@@ -1,6 +1,7 @@
 // Tests of tools/vectors/numbers: the hexadecimal text of doubles (against
 // hand-written strings, and for rounding against std::strtod and std::from_chars
 // as oracles), FNV-1a test ids, the atomic file writer and the unit of the ulp metric.
+#include <quatref/reference/splitmix64.hpp>
 #include "numbers.hpp"
 
 #include "test_seed.hpp"
@@ -37,12 +38,7 @@ using quatref::vec::write_file_atomically;
 
 struct splitmix64 {
     std::uint64_t state;
-    std::uint64_t operator()() {
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
+    std::uint64_t operator()() { return quatref::ref::splitmix64_next(state); }
 };
 
 double from_bits(std::uint64_t b) { return std::bit_cast<double>(b); }

@@ -13,6 +13,7 @@
 // Same inputs for all (unit quaternions, vectors in [-1, 1), rotation
 // matrices). items_per_second = elements; bytes_per_second counts the bytes
 // an element reads and writes (the "bytes" counter), as STREAM counts its own.
+#include "splitmix64.hpp"
 #include <quatref/fast/accurate.hpp>
 #include <quatref/fast/batch.hpp>
 #include <quatref/fast/eigen.hpp>
@@ -87,13 +88,7 @@ struct data {
             vec_columns[k].assign(n, 0.0);
             *soa_vec.column(k) = vec_columns[k].data();
         }
-        std::uint64_t s = 0x9E3779B97F4A7C15ull;
-        auto next = [&] {
-            std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-            z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-            z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-            return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-52 - 1.0;
-        };
+        quatref::bench::signed_unit_source next;
         // Outputs written once here, so that no benchmark pays for first-touch page faults.
         qo.assign(n, f::quat{}), vo.assign(n, f::vec3{}), mo.assign(n, f::mat3{});
         eo.assign(n, Eigen::Quaterniond::Identity()), evo.assign(n, Eigen::Vector3d::Zero());

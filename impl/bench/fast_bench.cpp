@@ -6,6 +6,7 @@
 //   .../throughput  independent calls over a small array (L1-resident)
 // The same inputs for all three libraries; compare items_per_second across
 // rows of one run (the ratios are what the README reports).
+#include "splitmix64.hpp"
 #include <quatref/fast/eigen.hpp>
 #include <quatref/fast/operations.hpp>
 #include <quatref/fast/parameterizations.hpp>
@@ -38,13 +39,7 @@ struct inputs {
     std::vector<glm::dvec3> gv;
     std::vector<glm::dmat3> gm;
     inputs() {
-        std::uint64_t s = 0x9E3779B97F4A7C15ull;
-        auto next = [&] {
-            std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-            z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-            z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-            return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-52 - 1.0;
-        };
+        quatref::bench::signed_unit_source next;
         for (int i = 0; i < N; ++i) {
             f::quat a{next(), next(), next(), next()}, b{next(), next(), next(), next()};
             a = f::normalize(a), b = f::normalize(b);

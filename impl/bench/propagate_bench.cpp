@@ -14,6 +14,7 @@
 //         textbook_loop  the formula written out with std::sqrt, std::sin,
 //                std::cos and the product of eq. 5, AoS
 // N: 256 (L1), 10^4 (L2), 10^6 (memory). items_per_second counts elements.
+#include "splitmix64.hpp"
 #include <quatref/fast/batch.hpp>
 #include <quatref/fast/operations.hpp>
 
@@ -32,13 +33,8 @@ namespace b = quatref::fast::batch;
 constexpr std::size_t kMaxN = 1000000;
 
 struct rng {
-    std::uint64_t s = 0x9E3779B97F4A7C15ull;
-    double signed_unit() {  // uniform in [-1, 1)
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-52 - 1.0;
-    }
+    quatref::bench::signed_unit_source source;
+    double signed_unit() { return source(); }  // uniform in [-1, 1)
 };
 
 /// The same inputs as SoA arrays (batch) and AoS structs (loops), and outputs.

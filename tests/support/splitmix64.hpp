@@ -1,7 +1,10 @@
-// The tests' random source: SplitMix64 (Steele, Lea & Flood 2014), seeded by
-// test_seed(). Test files derive their own samplers from it (adding the
-// distributions they need), so that the generator itself is written once.
+// The tests' random source: the project's one SplitMix64
+// (quatref/reference/splitmix64.hpp), seeded by test_seed(). Test files derive
+// their own samplers from splitmix64_core (adding the distributions they
+// need), so that the generator itself is written once.
 #pragma once
+
+#include <quatref/reference/splitmix64.hpp>
 
 #include <cstdint>
 
@@ -9,12 +12,7 @@ namespace quatref::test {
 
 struct splitmix64_core {
     std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
+    std::uint64_t next() { return quatref::ref::splitmix64_next(s); }
 };
 
 }  // namespace quatref::test

@@ -5,33 +5,11 @@
 #pragma once
 
 #include "algebra.hpp"
+#include "splitmix64.hpp"
 
 #include <cstdint>
 
 namespace quatref::ref {
-
-class splitmix64 {
-public:
-    explicit splitmix64(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    /// Uniform integer in [0, n), n > 0, by rejection (no modulo bias).
-    std::uint64_t below(std::uint64_t n) {
-        const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
-        std::uint64_t r;
-        do r = next();
-        while (r >= limit);
-        return r % n;
-    }
-    std::uint64_t state() const { return state_; }
-
-private:
-    std::uint64_t state_;
-};
 
 /// Exact conversion of a 64-bit unsigned integer to T, in 32-bit halves so
 /// that T needs only an int constructor.
