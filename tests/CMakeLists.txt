@@ -189,12 +189,12 @@ quatref_add_conformance_test(NAME kit_fast_test SOURCES kit_fast_test.cpp LIBS q
 target_include_directories(kit_fast_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/subjects)
 
 # The mutation test of the gate (issue 5): every broken adapter of
-# properties/mutants/ is rejected by the golden vectors or the properties,
+# tests/mutants/ is rejected by the golden vectors or the properties,
 # and the unbroken quatref::fast by neither.
 quatref_add_test(mutation_test LABEL property
-  SOURCES mutation_test.cpp ../properties/mutants/mutants.cpp LIBS quatref::properties quatref::subjects quatref::fast)
+  SOURCES mutation_test.cpp mutants/mutants.cpp LIBS quatref::properties quatref::subjects quatref::fast)
 target_compile_definitions(mutation_test PRIVATE QUATREF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(mutation_test PRIVATE ${PROJECT_SOURCE_DIR}/properties/mutants ${PROJECT_SOURCE_DIR}/tools/subjects)
+target_include_directories(mutation_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mutants ${PROJECT_SOURCE_DIR}/tools/subjects)
 
 # The property harness: generators, reports, replay, levels; and `quatref props`.
 quatref_add_test(properties_harness_test LABEL property

@@ -1,9 +1,9 @@
 // The mutation test of the conformance gate (issue 5): every deliberately
-// broken adapter of properties/mutants/ must be rejected by the committed
+// broken adapter of tests/mutants/ must be rejected by the committed
 // level-1 golden vectors or by the properties (level 1, seed 1), and the
 // unbroken quatref::fast, through the same harness, by neither. One test per
 // mutant, so a survivor is named in the failure; each prints its row, and the
-// whole table (Markdown, as in properties/mutants/README.md) is printed at the
+// whole table (Markdown, as in tests/mutants/README.md) is printed at the
 // end of the run.
 #include <mutants.hpp>
 
@@ -132,10 +132,10 @@ TEST_P(Mutant, IsRejectedByVectorsOrProperties) {
     if (m.known_survivor.empty()) {
         EXPECT_TRUE(caught) << "mutant " << m.name << " (" << m.bug << ") survives both the golden vectors and the properties";
     } else {
-        // A gap of the gate, reported in properties/mutants/README.md; when the
+        // A gap of the gate, reported in tests/mutants/README.md; when the
         // gate learns to catch it, this says so (drop the mark, update the README).
         EXPECT_FALSE(caught) << "known survivor " << m.name << " is now caught by " << o.caught_by()
-                             << ": remove its known_survivor note and update properties/mutants/README.md";
+                             << ": remove its known_survivor note and update tests/mutants/README.md";
         std::cout << "known survivor: " << m.known_survivor << "\n";
     }
 }
