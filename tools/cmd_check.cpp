@@ -8,25 +8,16 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 namespace quatref::cli {
 
 long compare_with_baseline_file(const vec::check_report& r, const std::string& path, const std::string& indent,
                                 std::string& text) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        text += indent + "cannot read the baseline " + path + "\n";
-        return -1;
-    }
-    std::ostringstream file;
-    file << in.rdbuf();
     vec::baseline_comparison c;
     try {
-        c = vec::compare_with_baseline(r, vec::parse_baseline(file.str(), path));
+        c = vec::compare_with_baseline(r, vec::read_baseline_file(path));
     } catch (const vec::baseline_error& e) {
         text += indent + "bad baseline: " + e.what() + "\n";
         return -1;
@@ -120,15 +111,11 @@ int cmd_check(int argc, char** argv) {
     // whose C library rounds some functions differently); a new file as written.
     if (!baseline_widen.empty()) {
         vec::baseline b = vec::baseline_of(rep);
-        if (std::ifstream in(baseline_widen, std::ios::binary); in) {
-            std::ostringstream file;
-            file << in.rdbuf();
-            try {
-                b = vec::loosest(vec::parse_baseline(file.str(), baseline_widen), b);
-            } catch (const vec::baseline_error& e) {
-                std::fprintf(stderr, "quatref check: bad baseline: %s\n", e.what());
-                return 2;
-            }
+        try {
+            if (std::filesystem::exists(baseline_widen)) b = vec::loosest(vec::read_baseline_file(baseline_widen), b);
+        } catch (const vec::baseline_error& e) {
+            std::fprintf(stderr, "quatref check: bad baseline: %s\n", e.what());
+            return 2;
         }
         vec::write_file_atomically(baseline_widen, vec::baseline_text(b));
         if (!quiet) std::printf("baseline widened in %s\n", baseline_widen.c_str());

@@ -1,12 +1,12 @@
 // quatref vectors — accuracy baselines (baseline.hpp).
 #include "baseline.hpp"
 
+#include <algorithm>
 #include <cerrno>
-#include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -47,7 +47,6 @@ std::vector<std::string> split_tabs(const std::string& line) {
 }
 
 double number_field(const std::string& s, const std::string& where) {
-    errno = 0;
     char* end = nullptr;
     const double x = std::strtod(s.c_str(), &end);
     if (s.empty() || *end != '\0' || std::isnan(x) || x < 0)
@@ -125,6 +124,14 @@ baseline parse_baseline(const std::string& text, const std::string& name) {
     if (b.subject.empty() || b.convention.empty())
         throw baseline_error(name + ": no \"# subject\" or \"# convention\" line");
     return b;
+}
+
+baseline read_baseline_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw baseline_error("cannot read " + path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_baseline(text.str(), path);
 }
 
 baseline loosest(const baseline& a, const baseline& b) {

@@ -51,6 +51,8 @@ baseline baseline_of(const check_report& r);
 std::string baseline_text(const baseline& b);
 /// Reads a baseline's text; `name` is the file, for the messages.
 baseline parse_baseline(const std::string& text, const std::string& name);
+/// Reads and parses the file; baseline_error when it cannot be read or is malformed.
+baseline read_baseline_file(const std::string& path);
 
 /// The loosest of two baselines of one subject and convention, cell by cell:
 /// the larger worst and p99, the smaller correctly rounded share; the cells of
