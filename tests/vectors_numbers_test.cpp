@@ -281,6 +281,11 @@ TEST(ParseHex, CorrectRoundingAtHalfWay) {
         {"0x1p-1075", 0.0},                                       // half of min subnormal: to even (0)
         {"-0x1p-1075", -0.0},
         {"0x1.0000000000000000001p-1075", from_bits(1)},
+        // (1 + 2^-53) 2^-1075, above half of 2^-1074 by a bit that a first
+        // rounding to 53 bits would drop; glibc 2.36's strtod reads 0. Found
+        // by tools/fuzz (fuzz_hex_float, CI of stop 24).
+        {"-0x1.0000000000000800p-1075", -from_bits(1)},
+        {"0x1.00000000000008p-1075", from_bits(1)},
         {"0x0.fffffffffffffffffp-1075", 0.0},
         {"0x1.8p-1074", from_bits(2)},                            // 1.5 ulps: to even (2)
         {"0x1.4p-1074", from_bits(1)},
