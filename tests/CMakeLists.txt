@@ -41,6 +41,11 @@ add_test(NAME cli.gate_passes COMMAND quatref_cli gate)
 # CI's skip gate (tools/skip-report --allowed, .ci/allowed-skips) on a made-up run.
 add_test(NAME cli.skip_report_names_unexpected_skips COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skip_report_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.skip_report_names_unexpected_skips PROPERTIES LABELS cli)
+# The include graph runs reference <- vectors <- properties <- tools, impl alone
+# (issue 18); the second test shows the checker names planted violations.
+add_test(NAME unit.include_direction COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_direction_test.py ${PROJECT_SOURCE_DIR})
+add_test(NAME unit.include_direction_names_violations COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_direction_test.py --self-test)
+set_tests_properties(unit.include_direction unit.include_direction_names_violations PROPERTIES LABELS unit)
 # The gate can fail, and names why: mutants of fast under and over the budgets (issue 17).
 add_test(NAME cli.gate_fails_on_mutants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_mutants_test.sh
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})

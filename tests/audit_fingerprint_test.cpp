@@ -5,7 +5,7 @@
 // inconsistency as a problem.
 #include <fingerprint.hpp>
 
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <gtest/gtest.h>
 

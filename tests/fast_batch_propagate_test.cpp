@@ -13,7 +13,7 @@
 #include "propagate_support.hpp"
 #include "test_seed.hpp"
 
-#include <check.hpp>
+#include <quatref/vectors/check.hpp>
 
 #include <filesystem>
 

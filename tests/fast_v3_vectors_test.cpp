@@ -5,7 +5,7 @@
 // golden vectors still bound every operation: this build must pass every
 // level-1 test, as the baseline build does (vectors.fast_passes_level1).
 // Runs only on a CPU with AVX2 and FMA (the ctest wrapper skips otherwise).
-#include "check.hpp"
+#include <quatref/vectors/check.hpp>
 #include "fast_adapter.hpp"
 
 #include <gtest/gtest.h>

@@ -10,7 +10,7 @@
 #include <quatref/properties/suite.hpp>
 
 #include <builtin_adapters.hpp>
-#include <check.hpp>
+#include <quatref/vectors/check.hpp>
 #include <fast_adapter.hpp>
 
 #include <gtest/gtest.h>

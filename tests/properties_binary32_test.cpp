@@ -6,7 +6,7 @@
 #include <quatref/properties/generators.hpp>
 #include <quatref/properties/suite.hpp>
 
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,9 @@
 // as an exact zero's value; a gimbal lock missed on a rounded matrix; an
 // underflowed exponential stored as an exact 0). Expected decimals come from
 // the mathematics (Python's fractions, by hand), never from the generator.
-#include <evaluate.hpp>
-#include <exact.hpp>
-#include <exact_facts.hpp>
+#include <quatref/vectors/evaluate.hpp>
+#include <quatref/vectors/exact.hpp>
+#include <quatref/vectors/exact_facts.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // quatref check: the built-in subjects fail exactly in the categories where
 // their formulas are known to break and pass everywhere else; malformed vector
 // files are errors that name the file and the test; reports are well formed.
-#include <check.hpp>
-#include <manifest.hpp>
-#include <expectations.hpp>
+#include <quatref/vectors/check.hpp>
+#include <quatref/vectors/manifest.hpp>
+#include <quatref/vectors/expectations.hpp>
 #include <builtin_adapters.hpp>
-#include <numbers.hpp>
+#include <quatref/vectors/numbers.hpp>
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
-// Tests of tools/vectors/numbers: the hexadecimal text of doubles (against
+// Tests of vectors/src/numbers.cpp: the hexadecimal text of doubles (against
 // hand-written strings, and for rounding against std::strtod and std::from_chars
 // as oracles), FNV-1a test ids, the atomic file writer and the unit of the ulp metric.
 #include <quatref/reference/splitmix64.hpp>
-#include "numbers.hpp"
+#include <quatref/vectors/numbers.hpp>
 
 #include "test_seed.hpp"
 

@@ -2,8 +2,8 @@
 // what a subject may say and how each line is taken. (The processes around
 // them, crashes, hangs, restarts, are tests/check_exec_test.py; the readers are
 // also fuzzed: tools/fuzz/fuzz_protocol_answer.cpp.)
-#include <catalogue.hpp>
-#include <exec_subject.hpp>
+#include <quatref/vectors/catalogue.hpp>
+#include <quatref/vectors/exec_subject.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,29 +1,9 @@
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# The golden-vector machinery: catalogue, numbers, generator and checker.
-# -ffp-contract=off: the generator's few double computations must round the
-# same with every compiler (no fused multiply-add contraction), so that the
-# vectors are byte-identical on gcc and clang.
-add_library(quatref_vectors STATIC
-  vectors/catalogue.cpp vectors/numbers.cpp vectors/budgets.cpp
-  vectors/cases.cpp vectors/cases_parameters.cpp vectors/euler_metric.cpp vectors/evaluate.cpp vectors/exact.cpp vectors/exact_facts.cpp vectors/generate.cpp vectors/check.cpp vectors/baseline.cpp vectors/manifest.cpp vectors/exec_subject.cpp vectors/expectations.cpp)
-add_library(quatref::vectors ALIAS quatref_vectors)
-# Its headers are included by their flat names (<subject.hpp>); installed, they
-# keep them in include/quatref/vectors/, which the exported target adds.
-target_include_directories(quatref_vectors PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/vectors> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quatref/vectors>)
-target_compile_options(quatref_vectors PRIVATE -ffp-contract=off)
-target_link_libraries(quatref_vectors PUBLIC quatref::reference nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:quatref_warnings>)
-set_target_properties(quatref_vectors PROPERTIES EXPORT_NAME vectors)
-install(TARGETS quatref_vectors EXPORT quatrefTargets)
-# What a user's adapter and the kit need (subject.hpp includes catalogue.hpp).
-install(FILES vectors/subject.hpp vectors/catalogue.hpp vectors/check.hpp vectors/baseline.hpp
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quatref/vectors)
-
 if(QUATREF_FUZZ)
   add_subdirectory(fuzz)
 endif()
-# A subproject (QUATREF_BUILD_TOOLS off) needs the library above and no more.
+# A subproject (QUATREF_BUILD_TOOLS off) needs the libraries of reference/, vectors/ and properties/ and no more.
 if(NOT QUATREF_BUILD_TOOLS)
   return()
 endif()

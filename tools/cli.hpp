@@ -58,7 +58,7 @@ struct audit_run {
 };
 audit_run run_audits(const std::vector<audit::library>& todo, const audit::audit_options& o, const std::string& out);
 
-/// Compares a check with the baseline file `path` (tools/vectors/baseline.hpp)
+/// Compares a check with the baseline file `path` (vectors/include/quatref/vectors/baseline.hpp)
 /// and appends to `text` one line per regression, each prefixed by `indent`,
 /// then a summary line. Returns the number of regressions, or -1 when the file
 /// cannot be read or is not this subject's (said in `text`).

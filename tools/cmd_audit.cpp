@@ -5,9 +5,9 @@
 #include "audit/audit.hpp"
 #include "audit/render.hpp"
 
-#include <check.hpp>
-#include <exec_subject.hpp>
-#include <numbers.hpp>
+#include <quatref/vectors/check.hpp>
+#include <quatref/vectors/exec_subject.hpp>
+#include <quatref/vectors/numbers.hpp>
 
 #include <algorithm>
 #include <chrono>

@@ -1,10 +1,10 @@
 // `quatref check`: the conformance gate (vectors/README.md).
 #include "cli.hpp"
 
-#include <baseline.hpp>
-#include <check.hpp>
-#include <exec_subject.hpp>
-#include <numbers.hpp>
+#include <quatref/vectors/baseline.hpp>
+#include <quatref/vectors/check.hpp>
+#include <quatref/vectors/exec_subject.hpp>
+#include <quatref/vectors/numbers.hpp>
 
 #include <cstdio>
 #include <filesystem>

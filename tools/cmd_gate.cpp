@@ -5,7 +5,7 @@
 // formulas are known to break, and the Python example adapter (the text
 // protocol) must pass every operation it implements, and our own
 // implementations (fast, fast-accurate, fast-batch) must do no worse than their
-// committed baselines (impl/baselines/, tools/vectors/baseline.hpp); then the laws of
+// committed baselines (impl/baselines/, vectors/include/quatref/vectors/baseline.hpp); then the laws of
 // properties/ on the reference at 200 bits and on the implementations that
 // must satisfy every one (fast, fast-accurate, fast-batch, reference-double).
 #include "cli.hpp"
@@ -13,9 +13,9 @@
 #include "audit/audit.hpp"
 
 #include <builtin_adapters.hpp>
-#include <check.hpp>
-#include <exec_subject.hpp>
-#include <expectations.hpp>
+#include <quatref/vectors/check.hpp>
+#include <quatref/vectors/exec_subject.hpp>
+#include <quatref/vectors/expectations.hpp>
 #include <quatref/properties/suite.hpp>
 #include <self_check.hpp>
 

@@ -1,7 +1,7 @@
 // `quatref gen`: write certified golden vectors (vectors/README.md).
 #include "cli.hpp"
 
-#include <generate.hpp>
+#include <quatref/vectors/generate.hpp>
 
 #include <unistd.h>
 

@@ -1,7 +1,7 @@
 // `quatref props`: the laws of properties/ on a subject or on the reference.
 #include "cli.hpp"
 
-#include <exec_subject.hpp>
+#include <quatref/vectors/exec_subject.hpp>
 #include <quatref/properties/suite.hpp>
 
 #include <cstdio>

@@ -2,8 +2,8 @@
 // failure, 2 a usage or input error.
 #include "cli.hpp"
 
-#include <generate.hpp>
-#include <subject.hpp>
+#include <quatref/vectors/generate.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <cstdio>
 #include <cstring>

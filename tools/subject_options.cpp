@@ -1,7 +1,7 @@
 #include "cli.hpp"
 
-#include <exec_subject.hpp>
-#include <subject.hpp>
+#include <quatref/vectors/exec_subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <filesystem>
 #include <system_error>

@@ -3,7 +3,7 @@
 // process by CTest (gtest_discover_tests), so each does only its own work.
 #include <quatref/kit/gtest.hpp>
 
-#include <check.hpp>
+#include <quatref/vectors/check.hpp>
 
 #include <gtest/gtest.h>
 

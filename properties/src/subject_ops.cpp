@@ -1,6 +1,6 @@
 #include <quatref/properties/ops.hpp>
 
-#include <budgets.hpp>
+#include <quatref/vectors/budgets.hpp>
 
 namespace quatref::prop {
 

@@ -13,7 +13,7 @@
 #pragma once
 
 #include <fast_adapter.hpp>
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <cmath>
 #include <functional>

@@ -103,7 +103,7 @@ inline double normwise_error(const f::quat& got, const ref::quat<M>& x, const f:
     return static_cast<double>(e / (qn * u));
 }
 /// Propagate's budget 16 + 2 |w| |dt| (vectors/README.md#propagate; the
-/// angle-aware budget of tools/vectors/budgets.cpp).
+/// angle-aware budget of vectors/src/budgets.cpp).
 inline double budget(const step& s, double dt) {
     const M len = sqrt(M(s.w.x) * s.w.x + M(s.w.y) * s.w.y + M(s.w.z) * s.w.z);
     return 16 + 2 * static_cast<double>(len * std::fabs(dt));

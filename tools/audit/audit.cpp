@@ -3,15 +3,15 @@
 #include "euler_judge.hpp"
 #include "shrink.hpp"
 
-#include <budgets.hpp>
+#include <quatref/vectors/budgets.hpp>
 
-#include <catalogue.hpp>
-#include <cases.hpp>
-#include <check.hpp>
-#include <exec_subject.hpp>
-#include <generate.hpp>
+#include <quatref/vectors/catalogue.hpp>
+#include <quatref/vectors/cases.hpp>
+#include <quatref/vectors/check.hpp>
+#include <quatref/vectors/exec_subject.hpp>
+#include <quatref/vectors/generate.hpp>
 #include <quatref/reference/random.hpp>
-#include <numbers.hpp>
+#include <quatref/vectors/numbers.hpp>
 #include <quatref/properties/suite.hpp>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "euler_judge.hpp"
 
-#include <euler_metric.hpp>
+#include <quatref/vectors/euler_metric.hpp>
 #include <quatref/reference/algebra.hpp>
 #include <quatref/reference/euler.hpp>
 

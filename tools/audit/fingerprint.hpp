@@ -3,7 +3,7 @@
 // conventions, asked through the same subject interface the checker uses.
 #pragma once
 
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <string>
 #include <utility>

@@ -1,9 +1,9 @@
 // Shrinking failing tests (shrink.hpp).
 #include "shrink.hpp"
 
-#include <cases.hpp>
-#include <check.hpp>
-#include <generate.hpp>
+#include <quatref/vectors/cases.hpp>
+#include <quatref/vectors/check.hpp>
+#include <quatref/vectors/generate.hpp>
 
 #include <nlohmann/json.hpp>
 

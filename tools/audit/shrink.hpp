@@ -9,7 +9,7 @@
 // reason).
 #pragma once
 
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <filesystem>
 #include <string>

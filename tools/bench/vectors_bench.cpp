@@ -4,10 +4,10 @@
 //   BM_Certify/<op>                             both backends + certification (what gen does)
 //   BM_CheckLevel1/<subject>                     the whole committed level-1 set through a subject
 // Items per second are cases (or tests) per second.
-#include <cases.hpp>
-#include <check.hpp>
-#include <evaluate.hpp>
-#include <exec_subject.hpp>
+#include <quatref/vectors/cases.hpp>
+#include <quatref/vectors/check.hpp>
+#include <quatref/vectors/evaluate.hpp>
+#include <quatref/vectors/exec_subject.hpp>
 
 #include <benchmark/benchmark.h>
 

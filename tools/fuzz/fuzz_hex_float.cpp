@@ -15,7 +15,7 @@
 //  (3) written back by format_hex to a text that parse_hex reads to the same
 //      bits.
 // Anything else aborts.
-#include <numbers.hpp>
+#include <quatref/vectors/numbers.hpp>
 
 #include <mpfr.h>
 

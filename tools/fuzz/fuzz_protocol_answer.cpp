@@ -4,8 +4,8 @@
 // read as ok (with exactly the operation's outputs, each of its kind's size),
 // error, unsupported, or broken with a message that starts "garbage answer";
 // never an exception, never a crash.
-#include <catalogue.hpp>
-#include <exec_subject.hpp>
+#include <quatref/vectors/catalogue.hpp>
+#include <quatref/vectors/exec_subject.hpp>
 
 #include <cstdint>
 #include <cstdlib>

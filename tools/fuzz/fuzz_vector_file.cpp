@@ -4,8 +4,8 @@
 // the parsed expected and exact values are measured too. Any content is
 // either checked or refused with vector_file_error (a one-line message that
 // names the file); any other exception, or a crash, is a bug.
-#include <catalogue.hpp>
-#include <check.hpp>
+#include <quatref/vectors/catalogue.hpp>
+#include <quatref/vectors/check.hpp>
 
 #include <cstdint>
 #include <cstdio>

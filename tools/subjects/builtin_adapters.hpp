@@ -4,7 +4,7 @@
 // factories of the others in their own files.
 #pragma once
 
-#include "subject.hpp"
+#include <quatref/vectors/subject.hpp>
 
 #include <memory>
 #include <string>

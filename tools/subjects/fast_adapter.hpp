@@ -3,7 +3,7 @@
 // translates only argument layout (both use w, x, y, z; row-major).
 #pragma once
 
-#include "subject.hpp"
+#include <quatref/vectors/subject.hpp>
 
 #include <quatref/fast/operations.hpp>
 #include <quatref/fast/parameterizations.hpp>

@@ -1,7 +1,7 @@
 // quatref subjects — the subject of a third-party library's static adapter,
 // for libraries that have only some of the 24 Euler sequences.
 //
-// The static adapter interface (tools/vectors/subject.hpp) has one function
+// The static adapter interface (vectors/include/quatref/vectors/subject.hpp) has one function
 // each way for all 24 sequences:
 //
 //     static vec3_d to_euler(const std::string& sequence, const quat_d& q);
@@ -20,13 +20,13 @@
 // the library *refusing the input* (status error, what `invalid` tests
 // require), so a thrown "unsupported" would count as a refusal of every valid
 // input; and the predicate lets the audit's fingerprint list a library's
-// sequences without calling it. (tools/vectors/subject.hpp's dispatch is left
+// sequences without calling it. (vectors/include/quatref/vectors/subject.hpp's dispatch is left
 // as it is; this wrapper sits in front of it.)
 //
 // Test: tests/adapters_test.cpp, LibrarySubject.*.
 #pragma once
 
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <memory>
 #include <string>

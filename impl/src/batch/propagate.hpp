@@ -47,7 +47,7 @@
 //   |q (.) (p - P)| = |q||p - P| (the norm is multiplicative), so
 //      |out - q (.) P| <= (3.5 |H| + 12.6) u |q|,
 // inside propagate's budget 16 + 2 |w| dt = 16 + 4 |H| (vectors/README.md,
-// tools/vectors/budgets.cpp), and the same bound as the scalar's with libm.
+// vectors/src/budgets.cpp), and the same bound as the scalar's with libm.
 #pragma once
 
 #include "sincos.hpp"

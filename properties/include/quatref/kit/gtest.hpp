@@ -25,7 +25,7 @@
 
 #include <quatref/properties/suite.hpp>
 
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <memory>
 #include <string>

@@ -21,7 +21,7 @@
 #include <quatref/reference/types.hpp>
 #include <quatref/reference/scalar.hpp>
 
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <map>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // quatref properties — the reference at the precision of T, in any of the
-// vectors' conventions (the same readings as tools/vectors/evaluate.cpp:
+// vectors' conventions (the same readings as vectors/src/evaluate.cpp:
 // error_quaternion with the convention's product, derivative and propagate
 // always Hamilton, rotate / to_matrix / from_matrix with the convention's sense).
 // The budgets of vectors/README.md are derived in the standard model for the

@@ -12,7 +12,7 @@
 
 #include "law.hpp"
 
-#include <subject.hpp>
+#include <quatref/vectors/subject.hpp>
 
 #include <cstdint>
 #include <string>

@@ -1,9 +1,9 @@
-#include "generate.hpp"
+#include <quatref/vectors/generate.hpp>
 
-#include "budgets.hpp"
-#include "cases.hpp"
-#include "evaluate.hpp"
-#include "numbers.hpp"
+#include <quatref/vectors/budgets.hpp>
+#include <quatref/vectors/cases.hpp>
+#include <quatref/vectors/evaluate.hpp>
+#include <quatref/vectors/numbers.hpp>
 
 #include <nlohmann/json.hpp>
 #include <gmp.h>

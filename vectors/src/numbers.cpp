@@ -1,4 +1,4 @@
-#include "numbers.hpp"
+#include <quatref/vectors/numbers.hpp>
 
 #include <algorithm>
 #include <atomic>

@@ -1,4 +1,4 @@
-#include "expectations.hpp"
+#include <quatref/vectors/expectations.hpp>
 
 #include <algorithm>
 

@@ -1,5 +1,5 @@
 // Exact facts of the irrational operations (exact_facts.hpp: the rules L1-L4).
-#include "exact_facts.hpp"
+#include <quatref/vectors/exact_facts.hpp>
 
 #include <boost/multiprecision/gmp.hpp>
 #include <quatref/reference.hpp>

@@ -1,5 +1,5 @@
 // quatref vectors — accuracy baselines (baseline.hpp).
-#include "baseline.hpp"
+#include <quatref/vectors/baseline.hpp>
 
 #include <algorithm>
 #include <cerrno>

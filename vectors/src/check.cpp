@@ -1,8 +1,8 @@
-#include "check.hpp"
-#include "euler_metric.hpp"
-#include "manifest.hpp"
+#include <quatref/vectors/check.hpp>
+#include <quatref/vectors/euler_metric.hpp>
+#include <quatref/vectors/manifest.hpp>
 
-#include "numbers.hpp"
+#include <quatref/vectors/numbers.hpp>
 
 #include <quatref/reference/scalar.hpp>
 

@@ -1,4 +1,4 @@
-#include "exact.hpp"
+#include <quatref/vectors/exact.hpp>
 
 #include <cmath>
 #include <cstdio>

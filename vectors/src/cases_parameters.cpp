@@ -3,7 +3,7 @@
 // Rodrigues and modified Rodrigues parameters. Same rules as cases.cpp: our
 // own integer-to-double mapping, transcendental values computed in MPFR and
 // rounded once, at most one draw per full-expression argument list.
-#include "cases_support.hpp"
+#include <quatref/vectors/cases_support.hpp>
 
 #include <quatref/reference.hpp>
 

@@ -2,9 +2,9 @@
 // request line out, one answer line back, a deadline per answer. A subject
 // that dies, hangs or answers garbage is killed, the failure is reported for
 // that test (status broken), and a fresh process serves the next test.
-#include "exec_subject.hpp"
+#include <quatref/vectors/exec_subject.hpp>
 
-#include "numbers.hpp"
+#include <quatref/vectors/numbers.hpp>
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,10 +1,10 @@
 // Where the generator instantiates the reference (exact_facts.cpp adds its
 // rational decisions): exact rationals for the rational operations, and two
 // backends at clearly different precisions with Ziv's test for the others.
-#include "evaluate.hpp"
+#include <quatref/vectors/evaluate.hpp>
 
-#include "exact.hpp"
-#include "exact_facts.hpp"
+#include <quatref/vectors/exact.hpp>
+#include <quatref/vectors/exact_facts.hpp>
 
 #include <boost/multiprecision/gmp.hpp>
 #include <quatref/reference.hpp>

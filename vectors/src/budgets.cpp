@@ -1,4 +1,4 @@
-#include "budgets.hpp"
+#include <quatref/vectors/budgets.hpp>
 
 #include <cmath>
 #include <map>

@@ -8,10 +8,10 @@
 // list — the evaluation order of function arguments is unspecified (gcc and
 // clang differ), so draws go into named variables or braced lists, whose
 // elements are evaluated in order.
-#include "cases.hpp"
+#include <quatref/vectors/cases.hpp>
 
-#include "exact_facts.hpp"
-#include "cases_support.hpp"
+#include <quatref/vectors/exact_facts.hpp>
+#include <quatref/vectors/cases_support.hpp>
 
 #include <quatref/reference.hpp>
 

@@ -1,4 +1,4 @@
-#include "euler_metric.hpp"
+#include <quatref/vectors/euler_metric.hpp>
 
 #include <quatref/reference/euler.hpp>
 

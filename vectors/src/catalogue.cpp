@@ -1,4 +1,4 @@
-#include "catalogue.hpp"
+#include <quatref/vectors/catalogue.hpp>
 
 #include <stdexcept>
 

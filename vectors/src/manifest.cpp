@@ -1,8 +1,8 @@
 // MANIFEST.sha256 (manifest.hpp), with our own SHA-256 (FIPS 180-4), tested on
 // the standard's examples in tests/vectors_manifest_test.cpp.
-#include "manifest.hpp"
+#include <quatref/vectors/manifest.hpp>
 
-#include "check.hpp"
+#include <quatref/vectors/check.hpp>
 
 #include <array>
 #include <cstdint>
