@@ -46,6 +46,11 @@ set_tests_properties(cli.skip_report_names_unexpected_skips PROPERTIES LABELS cl
 add_test(NAME unit.include_direction COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_direction_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME unit.include_direction_names_violations COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_direction_test.py --self-test)
 set_tests_properties(unit.include_direction unit.include_direction_names_violations PROPERTIES LABELS unit)
+# Every operation checkable in every declarable convention, and "no tests for
+# this convention" is exit 2 (issue 18; tests/adapters/convention_subject.py).
+add_test(NAME cli.check_derives_every_convention COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/convention_derivation_test.sh
+  $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.check_derives_every_convention PROPERTIES LABELS cli)
 # The gate can fail, and names why: mutants of fast under and over the budgets (issue 17).
 add_test(NAME cli.gate_fails_on_mutants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_mutants_test.sh
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})

@@ -43,7 +43,11 @@ check({"add", "product", "norm", "normalize", "rotate", "to_matrix", "from_matri
 p, r = run("--exec", example + " --scalar-last", "--convention", "hamilton,active,scalar_last")
 check(p.returncode == 0 and r and r["tests_run"] > 500, "scalar-last mode passes its own groups")
 p, r = run("--exec", example, "--convention", "scalar_last")
-check(p.returncode == 1, "a scalar-first subject declared scalar-last fails")
+check(p.returncode == 2 and r is None and p.stderr.count("\n") == 1
+      and "storage: the answers look scalar_first; declared scalar_last" in p.stderr,
+      f"a scalar-first subject declared scalar-last is named by the probe in one line, exit 2 (exit {p.returncode}: {p.stderr})")
+p, r = run("--no-probe", "--exec", example, "--convention", "scalar_last")
+check(p.returncode == 1, "... and with --no-probe fails its tests")
 
 state = os.path.join(scratch, "misbehave.state")
 if os.path.exists(state):

@@ -41,6 +41,9 @@ struct subject_options {
     /// The subject; usage_error for an unknown name or convention, std::runtime_error
     /// when a protocol subject cannot be started.
     std::unique_ptr<vec::subject> make() const;
+    /// For --exec: the same program with quaternions passed on unreordered
+    /// (declared scalar first), on which the storage order is probed; null for --impl.
+    std::unique_ptr<vec::subject> make_raw() const;
 };
 
 /// The vectors `check` and `gate` read by default: the installed level-1 set

@@ -1,5 +1,6 @@
 // `quatref check`: the conformance gate (vectors/README.md).
 #include "cli.hpp"
+#include "audit/fingerprint.hpp"
 
 #include <quatref/vectors/baseline.hpp>
 #include <quatref/vectors/check.hpp>
@@ -35,7 +36,7 @@ int cmd_check(int argc, char** argv) {
     subject_options so;
     std::string json_out, junit_out, baseline_in, baseline_out, baseline_widen;
     std::filesystem::path vectors = default_vectors_dir();
-    bool all_flags = false, quiet = false;
+    bool all_flags = false, quiet = false, probe_convention = true;
     for (int i = 0; i < argc; ++i) {
         const std::string a = argv[i];
         if (so.parse(argc, argv, i)) continue;
@@ -47,6 +48,7 @@ int cmd_check(int argc, char** argv) {
         else if (a == "--widen-baseline") baseline_widen = option_value(argc, argv, i);
         else if (a == "--all-flags") all_flags = true;
         else if (a == "--quiet") quiet = true;
+        else if (a == "--no-probe") probe_convention = false;
         else throw usage_error("unknown option " + a);
     }
     so.require_one("check");
@@ -58,6 +60,30 @@ int cmd_check(int argc, char** argv) {
     } catch (const std::runtime_error& e) {
         std::fprintf(stderr, "quatref check: %s\n", e.what());
         return 2;
+    }
+    // The declared convention, probed first (the audit's fingerprint): a wrong
+    // declaration would fail hundreds of tests for one reason, so it is named
+    // in one line instead, and nothing is judged (exit 2).
+    // The probe talks to instances of its own, so that a subject that breaks
+    // on a probe keeps its restarts for the check.
+    if (probe_convention) {
+        std::unique_ptr<vec::subject> probed, raw;
+        try {
+            probed = so.make();
+            raw = so.make_raw();
+        } catch (const std::runtime_error& e) {
+            std::fprintf(stderr, "quatref check: %s\n", e.what());
+            return 2;
+        }
+        const auto fp = audit::probe(*probed, raw.get(), probed->convention());
+        if (!fp.contradictions.empty()) {
+            std::string why;
+            for (const auto& c : fp.contradictions) why += (why.empty() ? "" : "; ") + c;
+            std::fprintf(stderr, "quatref check: the subject's answers contradict its declared convention %s: %s "
+                                 "(`quatref audit` shows the evidence; --no-probe checks it as declared)\n",
+                         s->convention().str().c_str(), why.c_str());
+            return 2;
+        }
     }
     vec::check_report rep;
     try {
@@ -85,6 +111,16 @@ int cmd_check(int argc, char** argv) {
             std::printf("  %s %s: %s\n    input %s\n", std::filesystem::path(f.file).filename().c_str(), f.id.c_str(),
                         f.what.c_str(), f.inputs.c_str());
         }
+    }
+    // An operation the subject answers with no test for its convention would
+    // pass unchecked: an input error (the vectors lack a group), exit 2.
+    std::string untested;
+    for (const auto& c : rep.coverage())
+        if (c.state == vec::coverage_state::no_tests) untested += (untested.empty() ? "" : ", ") + c.operation;
+    if (!untested.empty()) {
+        std::fprintf(stderr, "quatref check: no tests for this convention (%s) among these vectors, though the subject answers: %s\n",
+                     rep.convention.str().c_str(), untested.c_str());
+        return 2;
     }
     // A subject that crashed, hung or answered garbage is not a verdict on its
     // numbers: the check went on (restarting it) and reported every test, but

@@ -51,4 +51,13 @@ std::unique_ptr<vec::subject> subject_options::make() const {
     }
 }
 
+std::unique_ptr<vec::subject> subject_options::make_raw() const {
+    if (exec.empty()) return nullptr;
+    vec::exec_options eo;
+    eo.command = exec;
+    eo.convention = {"hamilton", "scalar_first", "active"};
+    eo.timeout_seconds = timeout;
+    return vec::make_exec_subject(eo);
+}
+
 }  // namespace quatref::cli

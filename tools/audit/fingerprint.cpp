@@ -125,13 +125,18 @@ fingerprint probe(vec::subject& s, vec::subject* raw, const vec::convention_spec
         f.consistent = false;
         f.problems.push_back(p);
     };
+    // A probed value of a convention axis that is not the declared one.
+    auto contradiction = [&](const char* axis, const std::string& probed, const std::string& declared_value) {
+        problem(std::string(axis) + " probed " + probed + ", declared " + declared_value);
+        f.contradictions.push_back(std::string(axis) + ": the answers look " + probed + "; declared " + declared_value);
+    };
 
     // Storage.
     if (raw) {
         trait t = probe_storage(*raw);
         if (t.value == "scalar_first" || t.value == "scalar_last") {
             f.convention.storage = t.value;
-            if (t.value != declared.storage) problem("storage probed " + t.value + ", declared " + declared.storage);
+            if (t.value != declared.storage) contradiction("storage", t.value, declared.storage);
         } else {
             problem("storage order could not be probed: " + t.evidence);
         }
@@ -174,7 +179,7 @@ fingerprint probe(vec::subject& s, vec::subject* raw, const vec::convention_spec
             f.traits.push_back({"precision", p, what + " with float inputs = " + show_answer(r) +
                                                     (all_float ? ": every component is a float" : ": not all components are floats")});
             f.convention.precision = p;
-            if (p != declared.precision) problem("precision probed " + p + ", declared " + declared.precision);
+            if (p != declared.precision) contradiction("precision", p, declared.precision);
         }
     }
 
@@ -182,7 +187,7 @@ fingerprint probe(vec::subject& s, vec::subject* raw, const vec::convention_spec
     trait pt = product_trait(s);
     if (pt.value == "hamilton" || pt.value == "shuster") {
         f.convention.product = pt.value;
-        if (pt.value != declared.product) problem("product probed " + pt.value + ", declared " + declared.product);
+        if (pt.value != declared.product) contradiction("product", pt.value, declared.product);
     } else if (pt.value == "unknown") {
         problem("product convention unknown: " + pt.evidence);
     }
@@ -210,7 +215,7 @@ fingerprint probe(vec::subject& s, vec::subject* raw, const vec::convention_spec
         sense = "unknown";
     } else if (sense != "n/a") {
         f.convention.sense = sense;
-        if (sense != declared.sense) problem("rotation probed " + sense + ", declared " + declared.sense);
+        if (sense != declared.sense) contradiction("rotation", sense, declared.sense);
     }
     f.traits.push_back({"rotation", sense, ev});
     std::string layout = "n/a";

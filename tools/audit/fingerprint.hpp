@@ -39,6 +39,11 @@ struct fingerprint {
     vec::convention_spec convention;
     bool consistent = true;
     std::vector<std::string> problems;  ///< when not consistent: why, one line each
+    /// The problems that are a convention axis probed other than declared
+    /// ("storage: the answers look scalar_first; declared scalar_last"), which
+    /// `quatref check` refuses to judge (exit 2); the rest are defects the
+    /// vectors show.
+    std::vector<std::string> contradictions;
     std::vector<euler_function> euler;   ///< the Euler operations the library answers
 };
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace quatref::vec {
@@ -168,9 +169,79 @@ long component_count(const values& v) {
 
 bool matches(const operation_info& op, const convention_spec& group, const convention_spec& subj) {
     if (group.precision != subj.precision) return false;  // a float library is judged by binary32 vectors only
-    if (op.depends_on_product && group.product != subj.product) return false;
-    if (op.depends_on_sense && group.sense != subj.sense) return false;
+    if (op.depends_on_product() && group.product != subj.product) return false;
+    if (op.depends_on_sense() && group.sense != subj.sense) return false;
     return group.storage == subj.storage;
+}
+
+/// How a group's tests apply to a subject (catalogue.hpp, rewrite): natively
+/// when the group is stated in the subject's convention on every axis the
+/// operation depends on (and in its precision: a float library is judged by
+/// binary32 vectors only); derived when the file holds no native group for
+/// the operation and this one is the canonical group (Hamilton, active, scalar
+/// first) of the subject's precision, rewritten exactly into the subject's
+/// convention; else not at all.
+enum class use { native, derived, none };
+
+bool canonical(const convention_spec& c) {
+    return c.product == "hamilton" && c.sense == "active" && c.storage == "scalar_first";
+}
+
+/// The exact rewrite of canonical tests into the subject's convention.
+struct derivation {
+    std::vector<rewrite> rules;  ///< applied in order; empty: the same tests (storage is a permutation only)
+    convention_spec as;          ///< the convention the rewritten tests are stated in
+    std::string key_suffix;      ///< " from hamilton/active/scalar_first: operands swapped"
+};
+
+derivation derive(const operation_info& op, const convention_spec& source, const convention_spec& subj) {
+    derivation d;
+    d.as = source;
+    d.as.storage = subj.storage;
+    if (op.depends_on_product() && subj.product != source.product) d.rules.push_back(op.product_rule), d.as.product = subj.product;
+    if (op.depends_on_sense() && subj.sense != source.sense) d.rules.push_back(op.sense_rule), d.as.sense = subj.sense;
+    d.key_suffix = " from " + source.str();
+    for (std::size_t i = 0; i < d.rules.size(); ++i) d.key_suffix += (i == 0 ? ": " : ", ") + std::string(name_of(d.rules[i]));
+    return d;
+}
+
+template <class T>
+void conjugate(std::vector<T>& q) {
+    for (std::size_t i = 1; i < 4; ++i) q[i] = -q[i];
+}
+
+/// One rule on a test's canonical inputs and on every expected answer (the
+/// correctly rounded values and the exact ones alike).
+void apply(rewrite r, const operation_info& op, values& in,
+           std::vector<std::pair<values, std::vector<std::vector<mp>>>>& answers) {
+    switch (r) {
+        case rewrite::same: return;
+        case rewrite::swap_operands: std::swap(in[0], in[1]); return;
+        case rewrite::conjugate_input: conjugate(in[0]); return;
+        case rewrite::transpose_input:
+            for (std::size_t i = 0; i < 3; ++i)
+                for (std::size_t j = i + 1; j < 3; ++j) std::swap(in[0][3 * i + j], in[0][3 * j + i]);
+            return;
+        case rewrite::conjugate_quaternions:
+            for (std::size_t i = 0; i < op.inputs.size(); ++i)
+                if (op.inputs[i].second == kind::quat) conjugate(in[i]);
+            for (auto& [rounded, exact] : answers)
+                for (std::size_t o = 0; o < op.outputs.size(); ++o)
+                    if (op.outputs[o].second == kind::quat) conjugate(rounded[o]), conjugate(exact[o]);
+            return;
+    }
+}
+
+/// A test's inputs as the file would state them in `storage` (for failures
+/// and witnesses of derived tests, whose inputs are not the file's).
+std::string stated_inputs(const operation_info& op, const values& in, const std::string& storage) {
+    nlohmann::ordered_json j;
+    for (std::size_t i = 0; i < op.inputs.size(); ++i) {
+        std::vector<std::string> t;
+        for (double x : op.inputs[i].second == kind::quat ? to_storage(storage, in[i]) : in[i]) t.push_back(format_hex(x));
+        j[op.inputs[i].first] = t;
+    }
+    return j.dump();
 }
 
 void record(cell& c, double err, long components, long correctly_rounded, const std::string& id,
@@ -252,6 +323,23 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
     const json& groups = field(doc, "groups", file, "");
     if (!groups.is_array()) bad(file, "", "\"groups\" is not an array");
     ++rep.files;
+    // An input of each operation whose tests this subject's convention skips,
+    // to ask the subject whether it has the operation at all (below).
+    std::map<std::string, values> first_inputs;
+    // The operations this file has a native group of, for the subject (see `use`).
+    std::set<std::string> native_ops;
+    for (const json& g : groups) {
+        if (!g.is_object() || !g.contains("operation") || !g["operation"].is_string() || !g.contains("convention")) continue;
+        const std::string name = g["operation"].get<std::string>();
+        const json& cj = g["convention"];
+        if (!cj.is_object()) continue;
+        const convention_spec c{cj.value("product", ""), cj.value("storage", ""), cj.value("sense", ""),
+                                cj.value("precision", "binary64")};
+        try {
+            if (matches(operation(name), c, rep.convention)) native_ops.insert(name);
+        } catch (const std::invalid_argument&) {
+        }  // named below, where the file is read in earnest
+    }
     for (const json& g : groups) {
         const std::string opname = str_field(g, "operation", file, "");
         const operation_info* op = nullptr;
@@ -275,8 +363,15 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
         const double group_budget = bj.get<double>();
         const json& tests = field(g, "tests", file, "");
         if (!tests.is_array()) bad(file, "", "group " + opname + ": \"tests\" is not an array");
-        const std::string key = opname + " [" + conv.str() + "]";
-        const bool run_it = matches(*op, conv, rep.convention);
+        rep.operations_seen.insert(opname);
+        const use how = matches(*op, conv, rep.convention) ? use::native
+                        : !native_ops.count(opname) && conv.precision == rep.convention.precision && canonical(conv)
+                            ? use::derived
+                            : use::none;
+        const derivation d = derive(*op, conv, rep.convention);
+        const std::string key =
+            how == use::derived ? opname + " [" + d.as.str() + d.key_suffix + "]" : opname + " [" + conv.str() + "]";
+        const bool run_it = how != use::none;
         for (const json& t : tests) {
             ++rep.tests_seen;
             const std::string id = str_field(t, "id", file, "");
@@ -290,7 +385,7 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
                 flags.push_back(f.get<std::string>());
             }
             const json& input_j = field(t, "input", file, id);
-            const values inputs =
+            values inputs =
                 parse_values(read_texts(input_j, op->inputs, "input", file, id), op->inputs, conv.storage, file, id);
             result res;
             try {
@@ -329,11 +424,16 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
             }
             if (!run_it) {
                 ++rep.tests_skipped_convention;
+                if (!first_inputs.count(opname)) first_inputs.emplace(opname, inputs);
                 continue;
             }
+            if (how == use::derived)
+                for (const rewrite r : d.rules) apply(r, *op, inputs, answers);
 
             const call_result cr = s.call(opname, inputs);
-            const std::string inputs_text = input_j.dump();  // once per test, for witnesses and failures
+            // Once per test, for witnesses and failures: as in the file, or as rewritten.
+            const std::string inputs_text =
+                how == use::derived ? stated_inputs(*op, inputs, rep.convention.storage) : input_j.dump();
             std::vector<cell*> targets = {&rep.cells[key]["*"]};
             for (const auto& f : flags) targets.push_back(&rep.cells[key][f]);
             for (cell* c : targets) {
@@ -394,9 +494,48 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
                 rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text});
         }
     }
+    // An operation with tests in this file but none in the subject's
+    // convention: "no tests for this convention" if the subject answers it
+    // (asked once, with an input of another convention's test), else the
+    // subject lacks it (check_report::coverage).
+    for (const auto& [name, in] : first_inputs) {
+        if (operation_has_tests(rep, name)) continue;
+        if (s.call(name, in).st != call_result::status::unsupported) rep.operations_untested.insert(name);
+    }
 }
 
 }  // namespace
+
+bool operation_has_tests(const check_report& r, const std::string& op) {
+    const std::string prefix = op + " [";
+    for (auto it = r.cells.lower_bound(prefix); it != r.cells.end() && it->first.rfind(prefix, 0) == 0; ++it)
+        if (it->second.at("*").run + it->second.at("*").not_available > 0) return true;
+    return false;
+}
+
+std::vector<operation_coverage> check_report::coverage() const {
+    std::vector<operation_coverage> out;
+    for (const auto& name : operations_seen) {
+        operation_coverage c{name, coverage_state::lacks, 0};
+        long na = 0;
+        const std::string prefix = name + " [";
+        for (auto it = cells.lower_bound(prefix); it != cells.end() && it->first.rfind(prefix, 0) == 0; ++it)
+            c.tests += it->second.at("*").run, na += it->second.at("*").not_available;
+        if (c.tests > 0) c.state = coverage_state::checked;
+        else if (na == 0 && operations_untested.count(name)) c.state = coverage_state::no_tests;
+        out.push_back(c);
+    }
+    return out;
+}
+
+const char* name_of(coverage_state s) {
+    switch (s) {
+        case coverage_state::checked: return "checked";
+        case coverage_state::lacks: return "subject lacks it";
+        case coverage_state::no_tests: return "no tests for this convention";
+    }
+    return "?";
+}
 
 check_report run_check(subject& s, const std::vector<std::filesystem::path>& files, const test_observer& observe) {
     check_report rep;
@@ -421,6 +560,8 @@ void merge_into(check_report& total, const check_report& part, std::size_t max_f
     total.files += part.files;
     total.tests_seen += part.tests_seen;
     total.tests_skipped_convention += part.tests_skipped_convention;
+    total.operations_seen.insert(part.operations_seen.begin(), part.operations_seen.end());
+    total.operations_untested.insert(part.operations_untested.begin(), part.operations_untested.end());
     if (total.broken == 0) total.first_broken = part.first_broken;
     total.broken += part.broken;
     for (const auto& [key, flags] : part.cells)
@@ -458,6 +599,18 @@ std::string report_text(const check_report& r, bool all_flags) {
                           c.failed, c.not_available, c.worst, c.median(), c.p99(), c.budget, share, c.worst_id.c_str());
             os << line;
         }
+    // Every operation of the files read, and what was done with it.
+    const auto cov = r.coverage();
+    long n_checked = 0, n_lacks = 0, n_none = 0;
+    for (const auto& c : cov) (c.state == coverage_state::checked ? n_checked : c.state == coverage_state::lacks ? n_lacks : n_none)++;
+    os << "operations: " << cov.size() << " in these files; " << n_checked << " checked, " << n_lacks
+       << " the subject lacks, " << n_none << " with no tests for convention " << r.convention.str() << "\n";
+    for (const auto& c : cov) {
+        std::snprintf(line, sizeof line, "  %-34s %s", c.operation.c_str(), name_of(c.state));
+        os << line;
+        if (c.state == coverage_state::checked) os << " (" << c.tests << " tests)";
+        os << "\n";
+    }
     os << r.run() << " tests run, " << r.run() - r.failed() << " passed, " << r.failed() << " failed ("
        << r.tests_skipped_convention << " tests of other conventions skipped, " << r.files << " files)\n"
        << "c.rounded: the share of output components with zero error, i.e. correctly rounded (equal to the expected value)\n";
@@ -483,6 +636,10 @@ std::string report_json(const check_report& r) {
                            {"components_correctly_rounded", c.components_correctly_rounded},
                            {"correctly_rounded_share", c.correctly_rounded_share()}});
     j["cells"] = ops;
+    nlohmann::ordered_json cov = nlohmann::ordered_json::array();
+    for (const auto& c : r.coverage())
+        cov.push_back({{"operation", c.operation}, {"status", name_of(c.state)}, {"tests", c.tests}});
+    j["operations"] = cov;
     nlohmann::ordered_json f = nlohmann::ordered_json::array();
     for (const auto& x : r.failures)
         f.push_back({{"file", x.file}, {"id", x.id}, {"flags", x.flags}, {"comment", x.comment}, {"what", x.what},
@@ -531,6 +688,22 @@ std::string report_junit(const check_report& r) {
         }
         os << " </testsuite>\n";
     }
+    // One case per operation: an operation with no test for the subject's
+    // convention fails here (quatref check exits 2), one it lacks is skipped.
+    const auto cov = r.coverage();
+    long none = 0;
+    for (const auto& c : cov) none += c.state == coverage_state::no_tests;
+    os << " <testsuite name=\"coverage [" << esc(r.convention.str()) << "]\" tests=\"" << cov.size() << "\" failures=\""
+       << none << "\">\n";
+    for (const auto& c : cov) {
+        os << "  <testcase classname=\"coverage\" name=\"" << esc(c.operation) << "\">";
+        if (c.state == coverage_state::no_tests)
+            os << "<failure message=\"no tests for this convention (" << esc(r.convention.str()) << ")\"/>";
+        else if (c.state == coverage_state::lacks)
+            os << "<skipped message=\"the subject lacks it\"/>";
+        os << "</testcase>\n";
+    }
+    os << " </testsuite>\n";
     os << "</testsuites>\n";
     return os.str();
 }

@@ -39,10 +39,10 @@ std::vector<std::pair<convention_spec, long>> conventions_of(const operation_inf
                           std::any_of(op.outputs.begin(), op.outputs.end(), [](auto& o) { return o.second == kind::quat; });
     if (binary32 != 2) {
         r.push_back({convention_spec{}, n});
-        if (op.depends_on_product) r.push_back({{"shuster", "scalar_first", "active"}, n / 2});
-        if (op.depends_on_sense) r.push_back({{"hamilton", "scalar_first", "passive"}, n / 2});
+        if (op.depends_on_product()) r.push_back({{"shuster", "scalar_first", "active"}, n / 2});
+        if (op.depends_on_sense()) r.push_back({{"hamilton", "scalar_first", "passive"}, n / 2});
         if (has_quat) r.push_back({{"hamilton", "scalar_last", "active"}, n / 4});
-        if (op.depends_on_product && op.depends_on_sense) r.push_back({{"shuster", "scalar_last", "passive"}, n / 4});
+        if (op.depends_on_product() && op.depends_on_sense()) r.push_back({{"shuster", "scalar_last", "passive"}, n / 4});
     }
     // binary32: the conventions of the float libraries audited (Hamilton, active;
     // scalar-first like glm, scalar-last like Bullet and gl-matrix).
@@ -239,8 +239,8 @@ std::vector<family_summary> generate(const gen_options& opt) {
         if (!opt.only) return conventions_of(op, per_op, binary32);
         std::vector<std::pair<convention_spec, long>> r;
         convention_spec c = *opt.only;
-        if (!op.depends_on_product) c.product = "hamilton";  // groups of other operations are stated in the default
-        if (!op.depends_on_sense) c.sense = "active";
+        if (!op.depends_on_product()) c.product = "hamilton";  // groups of other operations are stated in the default
+        if (!op.depends_on_sense()) c.sense = "active";
         r.push_back({c, per_op});
         return r;
     };

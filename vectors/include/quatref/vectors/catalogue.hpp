@@ -50,15 +50,32 @@ struct convention_spec {
     bool single() const { return precision == "binary32"; }
 };
 
+/// How a test stated in the canonical convention (Hamilton product, active,
+/// scalar first) becomes a test of the other value of one convention axis
+/// (product: Shuster; sense: passive), exactly: only operand swaps, sign
+/// changes of quaternion components and transposes, so the expected values
+/// stay the correctly rounded ones and the budgets stay proven. Each rule is a
+/// theorem of reference/CONVENTIONS.md, named at its enumerator.
+enum class rewrite {
+    same,                   ///< the operation does not depend on the axis
+    swap_operands,          ///< product: a (x) b = b (.) a (section 2)
+    conjugate_quaternions,  ///< error_quaternion: q (x) qd^-1 = conj(q* (.) (qd*)^-1) (sections 2, 8)
+    conjugate_input,        ///< rotate, to_matrix: A(q) = R(q*), so passive(q) = active(q*) (section 4)
+    transpose_input,        ///< from_matrix: A(q) = M exactly when R(q) = M^T (section 4)
+};
+const char* name_of(rewrite r);
+
 struct operation_info {
     std::string name;
     std::string family;  ///< the vector file it lives in: vectors/<family>.json
     std::vector<std::pair<std::string, kind>> inputs;
     std::vector<std::pair<std::string, kind>> outputs;
     metric m;
-    bool depends_on_product = false;  ///< has Hamilton and Shuster groups
-    bool depends_on_sense = false;    ///< has active and passive groups
+    rewrite product_rule = rewrite::same;  ///< how a Shuster test follows from a Hamilton one
+    rewrite sense_rule = rewrite::same;    ///< how a passive test follows from an active one
     std::string equations;            ///< design-document equations
+    bool depends_on_product() const { return product_rule != rewrite::same; }  ///< has Hamilton and Shuster groups
+    bool depends_on_sense() const { return sense_rule != rewrite::same; }      ///< has active and passive groups
 };
 
 const std::vector<operation_info>& operations();

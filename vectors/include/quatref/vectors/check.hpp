@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,6 +47,20 @@ struct cell {
     double correctly_rounded_share() const;  ///< components_correctly_rounded / components (0 when none)
 };
 
+/// What a check did with one operation (issue 18): every operation with tests
+/// in the files read is one of these, for the subject's convention.
+enum class coverage_state {
+    checked,   ///< tests ran (natively or derived exactly from the canonical group)
+    lacks,     ///< the subject does not have the operation
+    no_tests,  ///< the subject answers it, but no test applies to its convention: `check` exits 2
+};
+const char* name_of(coverage_state s);
+struct operation_coverage {
+    std::string operation;
+    coverage_state state;
+    long tests = 0;  ///< run (checked)
+};
+
 struct check_report {
     std::string subject, version;
     convention_spec convention;
@@ -58,6 +73,11 @@ struct check_report {
     /// "FILE test ID: why". They are failures too; `quatref check` exits 2.
     long broken = 0;
     std::string first_broken;
+    /// Operations with tests in the files read (any convention), and those of
+    /// them the subject answers although none of their tests applies to it.
+    std::set<std::string> operations_seen, operations_untested;
+    /// One entry per operation of operations_seen, in name order.
+    std::vector<operation_coverage> coverage() const;
     long failed() const;
     long run() const;
 };
@@ -83,6 +103,9 @@ std::vector<std::filesystem::path> vector_files(const std::filesystem::path& pat
 /// malformed file (nothing is half-reported: the report is returned only
 /// when every file was read).
 check_report run_check(subject& s, const std::vector<std::filesystem::path>& files, const test_observer& observe = {});
+
+/// Whether any test of `op` ran or was offered to the subject (key "op [...").
+bool operation_has_tests(const check_report& r, const std::string& op);
 
 /// Adds `part` (a run on more files, same subject) into `total`: counts and
 /// errors summed, worst kept, at most `max_failures` failures kept per
