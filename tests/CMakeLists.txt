@@ -51,6 +51,10 @@ set_tests_properties(unit.include_direction unit.include_direction_names_violati
 add_test(NAME cli.check_derives_every_convention COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/convention_derivation_test.sh
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.check_derives_every_convention PROPERTIES LABELS cli)
+# The operation table is the one list of operations: the docs' tables and the
+# protocol adapters' mappings agree with it (issue 18).
+add_test(NAME unit.operation_table_matches_docs_and_adapters COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/operation_table_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(unit.operation_table_matches_docs_and_adapters PROPERTIES LABELS unit)
 # The gate can fail, and names why: mutants of fast under and over the budgets (issue 17).
 add_test(NAME cli.gate_fails_on_mutants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_mutants_test.sh
   $<TARGET_FILE:quatref_cli> ${PROJECT_SOURCE_DIR})

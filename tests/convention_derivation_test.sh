@@ -16,7 +16,9 @@
 #  3. an operation the subject answers with no test for its convention makes
 #     check exit 2 and name it (stderr, JSON, JUnit);
 #  4. the plain-Python example (scalar first) declared scalar_last: one line
-#     naming the storage, exit 2.
+#     naming the storage, exit 2;
+#  5. a convention declared in the greeting is used, and must agree with
+#     --convention.
 # Usage: convention_derivation_test.sh QUATREF_BINARY SOURCE_DIR
 set -uo pipefail
 quatref="$1"; src="$2"
@@ -90,6 +92,19 @@ grep -q "no tests for this convention (hamilton/active/scalar_first).*: product$
 grep -q '<testcase classname="coverage" name="product"><failure message="no tests for this convention' "$tmp/n.xml" \
   || say_fail "JUnit: no failing coverage case for product"
 [ $fail -eq 0 ] && echo "no tests for this convention: exit 2, named in stderr, JSON and JUnit"
+
+# 5. A convention declared in the greeting: used without --convention, and
+#    a --convention that says otherwise is refused naming both (exit 2).
+"$quatref" check --exec "python3 $subject shuster passive scalar_last --greet" --json "$tmp/g.json" --quiet >"$tmp/out" 2>&1; rc=$?
+if [ $rc -ne 0 ] || [ "$(status_of "$tmp/g.json" product | cut -d' ' -f1)" != checked ] \
+   || ! grep -q '"storage": "scalar_last"' "$tmp/g.json"; then
+  say_fail "greeting convention=shuster,passive,scalar_last not adopted: exit $rc"; cat "$tmp/out"
+else echo "greeting declares shuster,passive,scalar_last: adopted, exit 0"; fi
+"$quatref" check --exec "python3 $subject shuster passive scalar_last --greet" --convention hamilton,active,scalar_last \
+  --quiet >"$tmp/out" 2>&1; rc=$?
+if [ $rc -ne 2 ] || ! grep -q "declares convention shuster/passive/scalar_last in its greeting, but --convention says hamilton/active/scalar_last" "$tmp/out"; then
+  say_fail "greeting and --convention disagree: exit $rc, want 2 naming both"; cat "$tmp/out"
+else echo "greeting and --convention disagree: exit 2: $(cat "$tmp/out")"; fi
 
 # 4. A wrong declaration is named, not drowned.
 "$quatref" check --exec "python3 $src/tools/adapters/python_example.py" --convention hamilton,active,scalar_last \

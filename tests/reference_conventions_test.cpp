@@ -163,12 +163,36 @@ TEST(Conventions, ErrorQuaternionIsInverseDesiredTimesCurrent) {
     splitmix64 g(quatref::test::test_seed());
     for (int k = 0; k < cases; ++k) {
         const quat<Q> q = rational_unit(g), qd = rational_unit(g);
-        const quat<Q> dq = error_quaternion(q, qd);
+        const quat<Q> dq = error_quaternion(product_rule::shuster, q, qd);
         ASSERT_EQ(dq, hamilton(inverse(qd), q));
         // q = qd (.) dq: the current attitude is the desired one followed (in the
         // body frame) by dq; A(q) = A(dq) A(qd) in the attitude-matrix reading.
         ASSERT_EQ(hamilton(qd, dq), q);
         ASSERT_EQ(passive_matrix(q), passive_matrix(dq) * passive_matrix(qd));
+    }
+}
+
+// §8: the same operation in the Hamilton convention (eq. 23 read with eq. 5):
+// the error in the reference frame, q = dq (.) qd and R(q) = R(dq) R(qd); and
+// the exact relation the checker derives Shuster tests from Hamilton ones by
+// (every quaternion conjugated: vectors/README.md, "Which tests a subject gets").
+// Exact rationals, non-unit inputs included: the identities are polynomial.
+TEST(Conventions, ErrorQuaternionPerConventionAndTheConjugationBetweenThem) {
+    splitmix64 g(quatref::test::test_seed());
+    for (int k = 0; k < cases; ++k) {
+        const quat<Q> q = rational_unit(g), qd = rational_unit(g);
+        const quat<Q> dq = error_quaternion(product_rule::hamilton, q, qd);
+        ASSERT_EQ(dq, hamilton(q, inverse(qd)));
+        ASSERT_EQ(hamilton(dq, qd), q);
+        ASSERT_EQ(active_matrix(q), active_matrix(dq) * active_matrix(qd));
+        const quat<Q> a = random_quat<Q>(g, 3), b = random_quat<Q>(g, 3);
+        if (b == quat<Q>{}) continue;
+        ASSERT_EQ(error_quaternion(product_rule::shuster, a, b),
+                  conjugate(error_quaternion(product_rule::hamilton, conjugate(a), conjugate(b))));
+        // The two frames differ unless q and qd commute.
+        if (!(hamilton(a, b) == hamilton(b, a))) {
+            ASSERT_FALSE(error_quaternion(product_rule::shuster, a, b) == error_quaternion(product_rule::hamilton, a, b));
+        }
     }
 }
 

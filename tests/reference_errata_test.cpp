@@ -967,11 +967,11 @@ TEST(DocumentCorrect, Eq23ErrorQuaternion) {
         const Q n2 = sum_of_squares(qd);
         const quat<Q> printed_rhs = scale(Q(1) / n2, shuster(q, conjugate(qd)));
         EXPECT_EQ(shuster(q, inverse(qd)), printed_rhs);  // both forms of eq. 23 agree
-        EXPECT_EQ(error_quaternion(q, qd), printed_rhs);
-        EXPECT_EQ(error_quaternion(q, q), quat<Q>::identity());  // identity when q = q~
+        EXPECT_EQ(error_quaternion(product_rule::shuster, q, qd), printed_rhs);
+        EXPECT_EQ(error_quaternion(product_rule::shuster, q, q), quat<Q>::identity());  // identity when q = q~
         // Its meaning in the attitude (eq. 19) picture: A(dq) = A(q) A(q~)^T.
         const quat<Q> qu = rational_unit_quat(g), qdu = rational_unit_quat(g);
-        EXPECT_EQ(eq19_corrected(error_quaternion(qu, qdu)), eq19_corrected(qu) * transpose(eq19_corrected(qdu)));
+        EXPECT_EQ(eq19_corrected(error_quaternion(product_rule::shuster, qu, qdu)), eq19_corrected(qu) * transpose(eq19_corrected(qdu)));
     }
 }
 

@@ -225,7 +225,7 @@ TEST(ReferenceErrors, ZeroQuaternionIsRejected) {
         expect_invalid([&] { (void)slerp(kGood, z, num(1, 2)); }, kind::zero_quaternion, "slerp", s);
         expect_invalid([&] { (void)same_rotation(z, kGood); }, kind::zero_quaternion, "same_rotation", s);
         expect_invalid([&] { (void)same_rotation(kGood, z); }, kind::zero_quaternion, "same_rotation", s);
-        expect_invalid([&] { (void)error_quaternion(kGood, z); }, kind::zero_quaternion, "error_quaternion", s);
+        expect_invalid([&] { (void)error_quaternion(product_rule::shuster, kGood, z); }, kind::zero_quaternion, "error_quaternion", s);
         for (const euler_sequence& e : all_euler_sequences()) {
             expect_invalid([&] { (void)to_euler(e, z); }, kind::zero_quaternion, "to_euler", s + " " + name_of(e));
             expect_invalid([&] { (void)at_gimbal_lock(e, z); }, kind::zero_quaternion, "at_gimbal_lock", s);
@@ -282,8 +282,8 @@ TEST(ReferenceErrors, NonFiniteQuaternionComponentIsRejected) {
         expect_invalid([&] { (void)slerp(q, kGood, num(1, 3)); }, kind::non_finite, "slerp", s);
         expect_invalid([&] { (void)slerp(kGood, q, num(1, 3)); }, kind::non_finite, "slerp", s);
         expect_invalid([&] { (void)same_rotation(q, kGood); }, kind::non_finite, "same_rotation", s);
-        expect_invalid([&] { (void)error_quaternion(q, kGood); }, kind::non_finite, "error_quaternion", s);
-        expect_invalid([&] { (void)error_quaternion(kGood, q); }, kind::non_finite, "error_quaternion", s);
+        expect_invalid([&] { (void)error_quaternion(product_rule::shuster, q, kGood); }, kind::non_finite, "error_quaternion", s);
+        expect_invalid([&] { (void)error_quaternion(product_rule::shuster, kGood, q); }, kind::non_finite, "error_quaternion", s);
         expect_invalid([&] { (void)propagate(q, kGoodV, num(1, 100)); }, kind::non_finite, "propagate", s);
         for (const euler_sequence& e : all_euler_sequences())
             expect_invalid([&] { (void)to_euler(e, q); }, kind::non_finite, "to_euler", s + " " + name_of(e));

@@ -724,9 +724,9 @@ TEST(ReferenceExactErrorQuaternion, OfItselfIsTheIdentity) {
     qs.push_back(qi(0, 0, -5, 0));
     for (int n = 0; n < kRandomCases; ++n) qs.push_back(random_nonzero_quat(g));
     for (const Q& q : qs) {
-        EXPECT_EQ(error_quaternion(q, q), Q::identity()) << testing::PrintToString(q);
+        EXPECT_EQ(error_quaternion(product_rule::shuster, q, q), Q::identity()) << testing::PrintToString(q);
         // Same rotation with a different scale/sign: identity up to that scale.
-        EXPECT_EQ(error_quaternion(q, times(R(-2), q)), (Q{rat(-1, 2), R(0), R(0), R(0)}))
+        EXPECT_EQ(error_quaternion(product_rule::shuster, q, times(R(-2), q)), (Q{rat(-1, 2), R(0), R(0), R(0)}))
             << testing::PrintToString(q);
     }
 }
@@ -735,16 +735,16 @@ TEST(ReferenceExactErrorQuaternion, IsInverseDesiredTimesCurrent) {
     splitmix64 g(quatref::test::test_seed());
     for (int n = 0; n < kRandomCases; ++n) {
         const Q q = random_rational_quat(g), p = random_nonzero_quat(g);
-        const Q dq = error_quaternion(q, p);
+        const Q dq = error_quaternion(product_rule::shuster, q, p);
         EXPECT_EQ(dq, hamilton(inverse(p), q)) << "case " << n;
         // Eq. 23: q (x) p^-1 = |p|^-2 q (x) p*.
         EXPECT_EQ(dq, times(R(1) / sum_sq(p), shuster(q, conjugate(p)))) << "case " << n;
         // The error is the rotation taking the desired attitude to the current one.
         EXPECT_EQ(hamilton(p, dq), q) << "case " << n;
     }
-    EXPECT_EQ(error_quaternion(qi(1, 2, 3, 4), Q::identity()), qi(1, 2, 3, 4));
+    EXPECT_EQ(error_quaternion(product_rule::shuster, qi(1, 2, 3, 4), Q::identity()), qi(1, 2, 3, 4));
     // i relative to j: j^-1 i = -j i = k.
-    EXPECT_EQ(error_quaternion(qi(0, 1, 0, 0), qi(0, 0, 1, 0)), qi(0, 0, 0, 1));
+    EXPECT_EQ(error_quaternion(product_rule::shuster, qi(0, 1, 0, 0), qi(0, 0, 1, 0)), qi(0, 0, 0, 1));
 }
 
 // =================================================================================

@@ -63,7 +63,7 @@ std::vector<T> every_operation(std::uint64_t seed) {
     put(active_matrix(a)), put(passive_matrix(a));
     put(shepperd_active(Mx).q), put(shepperd_passive(Mx).q), put(nearest_rotation(Mx));
     put(quaternion_from_active_matrix(Mx)), put(quaternion_from_passive_matrix(Mx)), put(davenport_quaternion(Mx));
-    put(error_quaternion(a, b)), put(omega_matrix(w)), put(xi_matrix(a));
+    put(error_quaternion(product_rule::shuster, a, b)), put(error_quaternion(product_rule::hamilton, a, b)), put(omega_matrix(w)), put(xi_matrix(a));
     put(derivative_eq24(a, w)), put(derivative_eq25(a, w)), put(transition_matrix(w, s)), put(propagate(a, w, s));
     put(exp(a)), put(log(a)), put(from_rotation_vector(v)), put(to_rotation_vector(a));
     put(angle_between(a, b)), put(power(q, s)), put(slerp(q, p, s)), put(pi<T>());

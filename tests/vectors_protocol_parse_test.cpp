@@ -69,15 +69,28 @@ TEST(ProtocolAnswers, GarbageIsBrokenWithAReason) {
 }
 
 TEST(ProtocolGreeting, HelloNameVersion) {
-    std::string name, version;
-    EXPECT_TRUE(vec::parse_hello("hello toyquat 1.2 (built today)", name, version));
+    std::string name, version, convention;
+    EXPECT_TRUE(vec::parse_hello("hello toyquat 1.2 (built today)", name, version, convention));
     EXPECT_EQ(name, "toyquat");
     EXPECT_EQ(version, "1.2 (built today)");
-    EXPECT_TRUE(vec::parse_hello("hello solo", name, version));
+    EXPECT_EQ(convention, "");
+    EXPECT_TRUE(vec::parse_hello("hello solo", name, version, convention));
     EXPECT_EQ(version, "");
-    EXPECT_FALSE(vec::parse_hello("hello", name, version));
-    EXPECT_FALSE(vec::parse_hello("hi toyquat 1", name, version));
-    EXPECT_FALSE(vec::parse_hello("", name, version));
+    EXPECT_FALSE(vec::parse_hello("hello", name, version, convention));
+    EXPECT_FALSE(vec::parse_hello("hi toyquat 1", name, version, convention));
+    EXPECT_FALSE(vec::parse_hello("", name, version, convention));
+}
+
+// A declared convention is a whole word of the greeting, taken out of the version.
+TEST(ProtocolGreeting, ConventionWordIsTheDeclaredConvention) {
+    std::string name, version, convention;
+    EXPECT_TRUE(vec::parse_hello("hello jpl 2.0 convention=shuster,passive,scalar_last (C)", name, version, convention));
+    EXPECT_EQ(name, "jpl");
+    EXPECT_EQ(version, "2.0 (C)");
+    EXPECT_EQ(convention, "shuster,passive,scalar_last");
+    EXPECT_TRUE(vec::parse_hello("hello x 1 myconvention=shuster", name, version, convention));
+    EXPECT_EQ(convention, "");  // not the word convention=
+    EXPECT_EQ(version, "1 myconvention=shuster");
 }
 
 }  // namespace

@@ -44,6 +44,7 @@ std::unique_ptr<vec::subject> subject_options::make() const {
         vec::exec_options eo;
         eo.command = exec;
         eo.convention = vec::parse_convention(convention);
+        eo.convention_stated = !convention.empty();
         eo.timeout_seconds = timeout;
         return vec::make_exec_subject(eo);
     } catch (const std::invalid_argument& e) {
@@ -56,6 +57,7 @@ std::unique_ptr<vec::subject> subject_options::make_raw() const {
     vec::exec_options eo;
     eo.command = exec;
     eo.convention = {"hamilton", "scalar_first", "active"};
+    eo.raw_wire = true;
     eo.timeout_seconds = timeout;
     return vec::make_exec_subject(eo);
 }

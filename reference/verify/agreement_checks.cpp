@@ -85,7 +85,7 @@ outputs<T> compute_case(splitmix64& g) {
     rec("nearest_rotation", nearest_rotation(M));
     rec("quaternion_from_active_matrix", quaternion_from_active_matrix(M));
     rec("davenport_quaternion", davenport_quaternion(M));
-    rec("error_quaternion", error_quaternion(a, b));
+    rec("error_quaternion", error_quaternion(product_rule::shuster, a, b));
     rec("propagate", propagate(a, w, dt));
     rec("exp", ref::exp(a));
     rec("log", ref::log(a));

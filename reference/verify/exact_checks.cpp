@@ -85,7 +85,7 @@ std::vector<check> exact_checks(const options& opt) {
         comp.add_exact(active_matrix(hamilton(q, p)) == R * active_matrix(p) &&
                        passive_matrix(shuster(q, p)) == passive_matrix(q) * passive_matrix(p));
         kin.add_exact(derivative_eq24(a, v) == derivative_eq25(a, v));
-        if (!(a == quat<Q>{})) err.add_exact(error_quaternion(a, a) == quat<Q>::identity());
+        if (!(a == quat<Q>{})) err.add_exact(error_quaternion(product_rule::shuster, a, a) == quat<Q>::identity());
         const shepperd_result<Q> sr = shepperd_active(R);
         shep[static_cast<int>(sr.branch)].add_exact(sr.q == q || sr.q == negate(q));
     }

@@ -145,8 +145,8 @@ std::vector<check> identity_checks(const options& opt, const std::string& be) {
         nearest.add(max_diff_up_to_sign(quaternion_from_active_matrix(M), davenport_quaternion(M)), u);
 
         const quat<T> pi_ = inverse(p);
-        errq.add(max_diff(error_quaternion(q, p), hamilton(pi_, q)), u * norm(q) * norm(pi_));
-        errq_angle.add(abs_(to_axis_angle(error_quaternion(q, p)).angle - angle_between(p, q)), u);
+        errq.add(max_diff(error_quaternion(product_rule::shuster, q, p), hamilton(pi_, q)), u * norm(q) * norm(pi_));
+        errq_angle.add(abs_(to_axis_angle(error_quaternion(product_rule::shuster, q, p)).angle - angle_between(p, q)), u);
 
         const vec3<T> r = to_rotation_vector(q);
         rv_rt.add(max_diff(to_rotation_vector(from_rotation_vector(r)), r), u);

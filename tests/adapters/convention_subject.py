@@ -2,7 +2,7 @@
 """A protocol subject (tools/PROTOCOL.md) in any of the eight conventions, for
 the checker's convention tests (tests/convention_derivation_test.sh).
 
-    convention_subject.py PRODUCT SENSE STORAGE [--break product|matrix]
+    convention_subject.py PRODUCT SENSE STORAGE [--break product|matrix] [--greet]
 
 PRODUCT hamilton|shuster, SENSE active|passive, STORAGE scalar_first|scalar_last.
 Each convention's operations are written from their own formulas, not by
@@ -19,7 +19,8 @@ rewrites of the canonical tests are tested against an independent reading):
 
 --break product answers the other product (a Hamilton product declared
 Shuster, or the reverse); --break matrix answers the other sense's matrix
-(transposed) in to_matrix, rotate and from_matrix. Every other operation of
+(transposed) in to_matrix, rotate and from_matrix. --greet declares the
+convention in the greeting (convention=PRODUCT,SENSE,STORAGE). Every other operation of
 python_example.py (add, conjugate, norm, normalize, ...) is answered by it.
 """
 import math
@@ -30,7 +31,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import python_example as ex  # noqa: E402  (its careful scaling and protocol helpers)
 
 PRODUCT, SENSE, STORAGE = sys.argv[1:4]
-BREAK = sys.argv[5] if len(sys.argv) > 5 and sys.argv[4] == "--break" else ""
+BREAK = sys.argv[sys.argv.index("--break") + 1] if "--break" in sys.argv else ""
 assert PRODUCT in ("hamilton", "shuster") and SENSE in ("active", "passive")
 assert STORAGE in ("scalar_first", "scalar_last")
 
@@ -137,5 +138,21 @@ ex.OPERATIONS.update({
 ex.OUTPUT_IS_QUAT.add("error_quaternion")
 ex.SCALAR_LAST = STORAGE == "scalar_last"
 
+GREET = "--greet" in sys.argv[4:]
+
+
+def main():
+    """python_example's loop; with --greet the greeting declares the convention."""
+    for raw in sys.stdin:
+        line = raw.strip()
+        if line.startswith("quatref-protocol"):
+            word = f" convention={PRODUCT},{SENSE},{STORAGE}" if GREET else ""
+            print(f"hello convention-subject 1.0{word}", flush=True)
+        elif line == "quit":
+            return
+        elif line:
+            print(ex.answer(line), flush=True)
+
+
 if __name__ == "__main__":
-    ex.main()
+    main()

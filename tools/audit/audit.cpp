@@ -344,9 +344,12 @@ opened_library open_library(const library& lib, double timeout) {
         eo.command = lib.command;
         eo.timeout_seconds = timeout;
         eo.convention = {"hamilton", "scalar_first", "active"};  // unreordered: the raw wire
+        eo.raw_wire = true;
         r.raw = vec::make_exec_subject(eo);
         const trait st = probe_storage(*r.raw);
+        eo.raw_wire = false;
         eo.convention = lib.declared;
+        eo.convention_stated = true;  // a greeting that says otherwise fails the start, naming both
         if (st.value == "scalar_first" || st.value == "scalar_last") eo.convention.storage = st.value;
         r.canonical = vec::make_exec_subject(eo);
     } else {

@@ -27,8 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         } else if (r.st == vec::call_result::status::broken) {
             if (r.message.rfind("garbage answer", 0) != 0) std::abort();
         }
-        std::string name, version;
-        if (vec::parse_hello(line, name, version) && name.empty()) std::abort();
+        std::string name, version, convention;
+        if (vec::parse_hello(line, name, version, convention) && name.empty()) std::abort();
     } catch (...) {
         std::abort();  // the reader must not throw: a bad answer is a result
     }

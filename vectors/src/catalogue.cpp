@@ -1,6 +1,8 @@
 #include <quatref/vectors/catalogue.hpp>
 
+#include <initializer_list>
 #include <stdexcept>
+#include <type_traits>
 
 namespace quatref::vec {
 
@@ -63,65 +65,55 @@ result result_from(const std::string& s) {
     throw std::invalid_argument("unknown result '" + s + "'");
 }
 
+namespace {
+
+template <class T>
+constexpr kind kind_of() {
+    if constexpr (std::is_same_v<T, quat_d>) return kind::quat;
+    else if constexpr (std::is_same_v<T, vec3_d>) return kind::vec3;
+    else if constexpr (std::is_same_v<T, mat3_d>) return kind::mat3;
+    else return kind::scalar;
+}
+
+/// The named inputs of a row of the operation table, their kinds from the
+/// types its adapters' functions take.
+template <class... T>
+std::vector<std::pair<std::string, kind>> inputs_of(std::initializer_list<const char*> names) {
+    const kind kinds[] = {kind_of<T>()...};
+    std::vector<std::pair<std::string, kind>> out;
+    std::size_t i = 0;
+    for (const char* n : names) out.emplace_back(n, kinds[i++]);
+    return out;
+}
+
+}  // namespace
+
 const std::vector<operation_info>& operations() {
-    using k = kind;
-    using m = metric;
-    using r = rewrite;
     static const std::vector<operation_info> ops = [] {
-    std::vector<operation_info> ops = {
-        {"add", "algebra", {{"a", k::quat}, {"b", k::quat}}, {{"q", k::quat}}, m::ulp, r::same, r::same, "4"},
-        {"subtract", "algebra", {{"a", k::quat}, {"b", k::quat}}, {{"q", k::quat}}, m::ulp, r::same, r::same, "4"},
-        {"scale", "algebra", {{"s", k::scalar}, {"a", k::quat}}, {{"q", k::quat}}, m::ulp, r::same, r::same, "4"},
-        {"conjugate", "algebra", {{"a", k::quat}}, {{"q", k::quat}}, m::ulp, r::same, r::same, "8"},
-        {"product", "product", {{"a", k::quat}, {"b", k::quat}}, {{"q", k::quat}}, m::normwise, r::swap_operands, r::same, "5, 6"},
-        {"squared_norm", "norm", {{"a", k::quat}}, {{"s", k::scalar}}, m::ulp, r::same, r::same, "10, 11"},
-        {"norm", "norm", {{"a", k::quat}}, {{"s", k::scalar}}, m::ulp, r::same, r::same, "10"},
-        {"normalize", "norm", {{"a", k::quat}}, {{"q", k::quat}}, m::ulp, r::same, r::same, "10"},
-        {"inverse", "norm", {{"a", k::quat}}, {{"q", k::quat}}, m::ulp, r::same, r::same, "9"},
-        {"from_axis_angle", "axis_angle", {{"axis", k::vec3}, {"angle", k::scalar}}, {{"q", k::quat}}, m::rotation,
-         r::same, r::same, "14"},
-        {"to_axis_angle", "axis_angle", {{"q", k::quat}}, {{"axis", k::vec3}, {"angle", k::scalar}}, m::normwise,
-         r::same, r::same, "14"},
-        {"rotate", "rotate", {{"q", k::quat}, {"v", k::vec3}}, {{"v", k::vec3}}, m::normwise, r::same, r::conjugate_input, "17, 18"},
-        {"to_matrix", "matrix", {{"q", k::quat}}, {{"m", k::mat3}}, m::normwise, r::same, r::conjugate_input, "19, 20"},
-        {"from_matrix", "from_matrix", {{"m", k::mat3}}, {{"q", k::quat}}, m::rotation, r::same, r::transpose_input, "21, 22"},
-        {"error_quaternion", "error_quaternion", {{"q", k::quat}, {"q_desired", k::quat}}, {{"q", k::quat}},
-         m::normwise, r::conjugate_quaternions, r::same, "23"},
-        {"derivative", "kinematics", {{"q", k::quat}, {"w", k::vec3}}, {{"q_dot", k::quat}}, m::normwise, r::same, r::same,
-         "24, 25"},
-        {"propagate", "kinematics", {{"q", k::quat}, {"w", k::vec3}, {"dt", k::scalar}}, {{"q", k::quat}},
-         m::normwise, r::same, r::same, "26, 27"},
-        {"exp", "exp_log", {{"a", k::quat}}, {{"q", k::quat}}, m::normwise, r::same, r::same, "-"},
-        {"log", "exp_log", {{"a", k::quat}}, {{"q", k::quat}}, m::normwise, r::same, r::same, "-"},
-        {"from_rotation_vector", "exp_log", {{"r", k::vec3}}, {{"q", k::quat}}, m::rotation, r::same, r::same, "-"},
-        {"to_rotation_vector", "exp_log", {{"q", k::quat}}, {{"r", k::vec3}}, m::normwise, r::same, r::same, "-"},
-        {"slerp", "slerp", {{"a", k::quat}, {"b", k::quat}, {"t", k::scalar}}, {{"q", k::quat}}, m::rotation, r::same, r::same, "-"},
-        {"angle_between", "slerp", {{"a", k::quat}, {"b", k::quat}}, {{"angle", k::scalar}}, m::normwise, r::same, r::same, "-"},
-        // CONVENTIONS.md section 14 (the design document's section 5 names them).
-        {"to_rodrigues", "rodrigues", {{"q", k::quat}}, {{"g", k::vec3}}, m::normwise, r::same, r::same, "sec. 5"},
-        {"from_rodrigues", "rodrigues", {{"g", k::vec3}}, {{"q", k::quat}}, m::rotation, r::same, r::same, "sec. 5"},
-        {"compose_rodrigues", "rodrigues", {{"g2", k::vec3}, {"g1", k::vec3}}, {{"g", k::vec3}}, m::normwise, r::same, r::same, "sec. 5, 5"},
-        {"rodrigues_rate", "rodrigues", {{"g", k::vec3}, {"w", k::vec3}}, {{"g_dot", k::vec3}}, m::normwise, r::same, r::same, "sec. 5, 24"},
-        {"to_mrp", "rodrigues", {{"q", k::quat}}, {{"p", k::vec3}}, m::normwise, r::same, r::same, "sec. 5"},
-        {"from_mrp", "rodrigues", {{"p", k::vec3}}, {{"q", k::quat}}, m::rotation, r::same, r::same, "sec. 5"},
-        {"mrp_shadow", "rodrigues", {{"p", k::vec3}}, {{"p", k::vec3}}, m::ulp, r::same, r::same, "sec. 5"},
-        {"mrp_rate", "rodrigues", {{"p", k::vec3}, {"w", k::vec3}}, {{"p_dot", k::vec3}}, m::normwise, r::same, r::same,
-         "sec. 5, 24"},
-    };
-    // CONVENTIONS.md section 13: one pair of operations per sequence, intrinsic
-    // then extrinsic, Tait-Bryan then proper Euler.
-    for (const char* sense : {"intrinsic_", "extrinsic_"})
-        for (const char* axes : {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"}) {
-            const std::string seq = std::string(sense) + axes;
-            ops.push_back({"from_euler_" + seq, "euler", {{"angles", k::vec3}}, {{"q", k::quat}}, m::rotation, r::same,
-                           r::same, "sec. 5"});
-            ops.push_back({"to_euler_" + seq, "euler", {{"q", k::quat}}, {{"angles", k::vec3}}, m::euler, r::same, r::same,
-                           "sec. 5"});
-            // From an active rotation matrix (of the nearest rotation, as from_matrix).
-            ops.push_back({"matrix_to_euler_" + seq, "euler", {{"m", k::mat3}}, {{"angles", k::vec3}}, m::euler, r::same,
-                           r::same, "sec. 5, 21, 22"});
-        }
-    return ops;
+        std::vector<operation_info> ops;
+        // One entry per row of the operation table (operation_table.hpp).
+#define QUATREF_ROW(NAME, FAMILY, IN_TYPES, IN_NAMES, OUTPUTS, METRIC, SHUSTER, PASSIVE, BUDGET, ANCHOR, EQUATIONS) \
+    ops.push_back({#NAME, FAMILY, inputs_of<QUATREF_PARENS_OFF IN_TYPES>({QUATREF_PARENS_OFF IN_NAMES}),          \
+                   {QUATREF_PARENS_OFF OUTPUTS}, metric::METRIC, rewrite::SHUSTER, rewrite::PASSIVE, EQUATIONS,    \
+                   BUDGET, ANCHOR});
+        QUATREF_OPERATIONS(QUATREF_ROW)
+#undef QUATREF_ROW
+        // CONVENTIONS.md section 13: three operations per sequence, intrinsic
+        // then extrinsic, Tait-Bryan then proper Euler; the 24 sequences share
+        // one budget derivation each (vectors/README.md).
+        using k = kind;
+        for (const char* sense : {"intrinsic_", "extrinsic_"})
+            for (const char* axes : {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"}) {
+                const std::string seq = std::string(sense) + axes;
+                ops.push_back({"from_euler_" + seq, "euler", {{"angles", k::vec3}}, {{"q", k::quat}}, metric::rotation,
+                               rewrite::same, rewrite::same, "sec. 5", 40, "from_euler"});
+                ops.push_back({"to_euler_" + seq, "euler", {{"q", k::quat}}, {{"angles", k::vec3}}, metric::euler,
+                               rewrite::same, rewrite::same, "sec. 5", 80, "to_euler"});
+                // From an active rotation matrix (of the nearest rotation, as from_matrix).
+                ops.push_back({"matrix_to_euler_" + seq, "euler", {{"m", k::mat3}}, {{"angles", k::vec3}}, metric::euler,
+                               rewrite::same, rewrite::same, "sec. 5, 21, 22", 96, "matrix_to_euler"});
+            }
+        return ops;
     }();
     return ops;
 }

@@ -94,10 +94,7 @@ std::vector<outputs<T>> compute(const test_case& c, T& scale, const exact_facts&
     if (op == "error_quaternion") {
         // eq. 23 read with the convention's own product: q (.) qd^-1 or q (x) qd^-1.
         const quat<T> q = q_of<T>(in[0]), qd = q_of<T>(in[1]);
-        const quat<T> r = shus ? error_quaternion(q, qd) : detail::named("error_quaternion", [&] {
-            detail::require_finite(q, "error_quaternion");
-            return hamilton(q, inverse(qd));
-        });
+        const quat<T> r = error_quaternion(shus ? product_rule::shuster : product_rule::hamilton, q, qd);
         if constexpr (!is_exact<T>) scale = norm(q) / norm(qd);
         return single(fl(r));
     }

@@ -89,10 +89,27 @@ private:
             stop(false);
             throw std::runtime_error("subject '" + opt_.command + "' did not greet: " + why);
         }
-        if (!parse_hello(hello, name_, version_)) {
+        std::string greeted;
+        if (!parse_hello(hello, name_, version_, greeted)) {
             stop(false);
             throw std::runtime_error("subject '" + opt_.command + "' greeted with \"" + hello.substr(0, 80) +
                                      "\", expected \"hello NAME VERSION\"");
+        }
+        if (!greeted.empty() && !opt_.raw_wire) {
+            convention_spec g;
+            try {
+                g = parse_convention(greeted);
+            } catch (const std::invalid_argument& e) {
+                stop(false);
+                throw std::runtime_error("subject '" + opt_.command + "' greets with convention=" + greeted + ": " + e.what());
+            }
+            if (opt_.convention_stated && !(g == opt_.convention)) {
+                stop(false);
+                throw std::runtime_error("subject '" + opt_.command + "' declares convention " + g.str() +
+                                         " in its greeting, but --convention says " + opt_.convention.str());
+            }
+            opt_.convention = g;  // and a restarted subject must say the same
+            opt_.convention_stated = true;
         }
     }
 
@@ -213,12 +230,26 @@ call_result parse_answer(const operation_info& info, const std::string& storage,
     return {call_result::status::ok, std::move(out), {}};
 }
 
-bool parse_hello(const std::string& line, std::string& name, std::string& version) {
+bool parse_hello(const std::string& line, std::string& name, std::string& version, std::string& convention) {
     std::istringstream is(line);
-    std::string word;
-    name.clear(), version.clear();
+    std::string word, rest;
+    name.clear(), version.clear(), convention.clear();
     is >> word >> name;
-    std::getline(is >> std::ws, version);
+    std::getline(is >> std::ws, rest);
+    // The version is free-form; only a whole word convention=SPEC is taken out.
+    std::istringstream words(rest);
+    std::string w;
+    static const std::string key = "convention=";
+    bool found = false;
+    while (words >> w) {
+        if (!found && w.rfind(key, 0) == 0) {
+            convention = w.substr(key.size());
+            found = true;
+            continue;
+        }
+        version += (version.empty() ? "" : " ") + w;
+    }
+    if (!found) version = rest;  // untouched, spacing included
     return word == "hello" && !name.empty();
 }
 

@@ -55,7 +55,7 @@ public:
         return wrap([&] { return passive() ? ref::quaternion_from_passive_matrix(m) : ref::quaternion_from_active_matrix(m); });
     }
     quat<T> error_quaternion(const quat<T>& q, const quat<T>& qd) const {
-        return wrap([&] { return shuster() ? ref::error_quaternion(q, qd) : ref::hamilton(q, ref::inverse(qd)); });
+        return wrap([&] { return ref::error_quaternion(shuster() ? ref::product_rule::shuster : ref::product_rule::hamilton, q, qd); });
     }
     quat<T> derivative(const quat<T>& q, const vec3<T>& w) const { return ref::derivative_eq25(q, w); }
     quat<T> propagate(const quat<T>& q, const vec3<T>& w, const T& dt) const {

@@ -4,6 +4,8 @@
 // (vectors/README.md) names operations, inputs and outputs exactly as here.
 #pragma once
 
+#include "operation_table.hpp"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -74,6 +76,8 @@ struct operation_info {
     rewrite product_rule = rewrite::same;  ///< how a Shuster test follows from a Hamilton one
     rewrite sense_rule = rewrite::same;    ///< how a passive test follows from an active one
     std::string equations;            ///< design-document equations
+    double budget = 0;                ///< in the metric's unit (budgets.hpp, budget_for)
+    std::string budget_anchor;        ///< the section of vectors/README.md with its derivation
     bool depends_on_product() const { return product_rule != rewrite::same; }  ///< has Hamilton and Shuster groups
     bool depends_on_sense() const { return sense_rule != rewrite::same; }      ///< has active and passive groups
 };

@@ -13,6 +13,14 @@ namespace quatref::vec {
 struct exec_options {
     std::string command;          ///< run with /bin/sh -c
     convention_spec convention;   ///< the subject's convention (--convention)
+    /// Whether `convention` was stated (--convention). A subject may declare
+    /// its convention in its greeting (a word convention=SPEC, PROTOCOL.md):
+    /// then the two must agree (else the start fails naming both), and an
+    /// unstated `convention` takes the greeting's.
+    bool convention_stated = false;
+    /// Quaternions passed on unreordered and the greeting's convention not
+    /// adopted: the raw wire, on which the storage order is probed.
+    bool raw_wire = false;
     double timeout_seconds = 10;  ///< per request; a slower answer is a hang
     int max_restarts = 20;        ///< after that many restarts the subject is given up
 };
@@ -28,7 +36,10 @@ std::unique_ptr<subject> make_exec_subject(const exec_options& opt);
 /// an ok answer is an answer (the vectors judge it), not a protocol error.
 call_result parse_answer(const operation_info& op, const std::string& storage, const std::string& line);
 /// The greeting "hello NAME VERSION..." (false when the line is not one).
-bool parse_hello(const std::string& line, std::string& name, std::string& version);
+/// A word "convention=SPEC" among the version's words is the subject's
+/// declared convention: it goes to `convention` (empty when absent) and is
+/// left out of `version`.
+bool parse_hello(const std::string& line, std::string& name, std::string& version, std::string& convention);
 
 /// Parses a convention given as words in any order, separated by ',' '/' or
 /// spaces: hamilton|shuster, active|passive, scalar_first|scalar_last

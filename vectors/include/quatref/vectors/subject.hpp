@@ -22,16 +22,16 @@
 #include "catalogue.hpp"
 
 #include <array>
+#include <optional>
+#include <type_traits>
+#include <utility>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 namespace quatref::vec {
 
-struct quat_d { double w, x, y, z; };
-struct vec3_d { double x, y, z; };
-struct mat3_d { double m[3][3]; };  ///< row-major
-struct axis_angle_d { vec3_d axis; double angle; };
+// quat_d, vec3_d, mat3_d, axis_angle_d: the canonical value types (operation_table.hpp).
 
 struct call_result {
     /// ok: answered; error: refused the input (what `invalid` tests want);
@@ -74,6 +74,26 @@ inline values outs(const vec3_d& v) { return {flat(v)}; }
 inline values outs(const mat3_d& m) { return {flat(m)}; }
 inline values outs(double s) { return {{s}}; }
 inline values outs(const axis_angle_d& a) { return {flat(a.axis), {a.angle}}; }
+
+template <class T>
+T from_values(const std::vector<double>& v) {
+    if constexpr (std::is_same_v<T, quat_d>) return to_quat(v);
+    else if constexpr (std::is_same_v<T, vec3_d>) return to_vec3(v);
+    else if constexpr (std::is_same_v<T, mat3_d>) return to_mat3(v);
+    else return v[0];
+}
+/// Calls f with the inputs converted to T...: its answer, or unsupported
+/// when f has none (the adapter lacks the operation).
+template <class... T, class F, std::size_t... I>
+call_result invoke_with(const values& in, const F& f, std::index_sequence<I...>) {
+    std::optional<values> r = f(from_values<T>(in[I])...);
+    if (!r) return {call_result::status::unsupported, {}, {}};
+    return {call_result::status::ok, std::move(*r), {}};
+}
+template <class... T, class F>
+call_result invoke_with(const values& in, const F& f) {
+    return invoke_with<T...>(in, f, std::index_sequence_for<T...>{});
+}
 }  // namespace detail
 
 /// The subject of a static adapter A (see the top of this file).
@@ -87,45 +107,16 @@ public:
     call_result call(const std::string& op, const values& in) override {
         using namespace detail;
         try {
-#define QUATREF_DISPATCH(OP, ...)                                        \
-    if (op == #OP) {                                                     \
-        if constexpr (requires { A::OP(__VA_ARGS__); })                  \
-            return {call_result::status::ok, outs(A::OP(__VA_ARGS__)), {}}; \
-        else                                                             \
-            return {call_result::status::unsupported, {}, {}};           \
-    }
-            QUATREF_DISPATCH(add, to_quat(in[0]), to_quat(in[1]))
-            QUATREF_DISPATCH(subtract, to_quat(in[0]), to_quat(in[1]))
-            QUATREF_DISPATCH(scale, in[0][0], to_quat(in[1]))
-            QUATREF_DISPATCH(conjugate, to_quat(in[0]))
-            QUATREF_DISPATCH(product, to_quat(in[0]), to_quat(in[1]))
-            QUATREF_DISPATCH(squared_norm, to_quat(in[0]))
-            QUATREF_DISPATCH(norm, to_quat(in[0]))
-            QUATREF_DISPATCH(normalize, to_quat(in[0]))
-            QUATREF_DISPATCH(inverse, to_quat(in[0]))
-            QUATREF_DISPATCH(from_axis_angle, to_vec3(in[0]), in[1][0])
-            QUATREF_DISPATCH(to_axis_angle, to_quat(in[0]))
-            QUATREF_DISPATCH(rotate, to_quat(in[0]), to_vec3(in[1]))
-            QUATREF_DISPATCH(to_matrix, to_quat(in[0]))
-            QUATREF_DISPATCH(from_matrix, to_mat3(in[0]))
-            QUATREF_DISPATCH(error_quaternion, to_quat(in[0]), to_quat(in[1]))
-            QUATREF_DISPATCH(derivative, to_quat(in[0]), to_vec3(in[1]))
-            QUATREF_DISPATCH(propagate, to_quat(in[0]), to_vec3(in[1]), in[2][0])
-            QUATREF_DISPATCH(exp, to_quat(in[0]))
-            QUATREF_DISPATCH(log, to_quat(in[0]))
-            QUATREF_DISPATCH(from_rotation_vector, to_vec3(in[0]))
-            QUATREF_DISPATCH(to_rotation_vector, to_quat(in[0]))
-            QUATREF_DISPATCH(slerp, to_quat(in[0]), to_quat(in[1]), in[2][0])
-            QUATREF_DISPATCH(angle_between, to_quat(in[0]), to_quat(in[1]))
-            QUATREF_DISPATCH(to_rodrigues, to_quat(in[0]))
-            QUATREF_DISPATCH(from_rodrigues, to_vec3(in[0]))
-            QUATREF_DISPATCH(compose_rodrigues, to_vec3(in[0]), to_vec3(in[1]))
-            QUATREF_DISPATCH(rodrigues_rate, to_vec3(in[0]), to_vec3(in[1]))
-            QUATREF_DISPATCH(to_mrp, to_quat(in[0]))
-            QUATREF_DISPATCH(from_mrp, to_vec3(in[0]))
-            QUATREF_DISPATCH(mrp_shadow, to_vec3(in[0]))
-            QUATREF_DISPATCH(mrp_rate, to_vec3(in[0]), to_vec3(in[1]))
-#undef QUATREF_DISPATCH
+            // One line per row of the operation table: a static function of the
+            // row's name taking its input types, if the adapter has one.
+#define QUATREF_ROW(NAME, FAMILY, IN_TYPES, ...)                                                \
+    if (op == #NAME)                                                                            \
+        return invoke_with<QUATREF_PARENS_OFF IN_TYPES>(in, [](const auto&... a) {              \
+            if constexpr (requires { A::NAME(a...); }) return std::optional<values>{outs(A::NAME(a...))}; \
+            else return std::optional<values>{};                                                \
+        });
+            QUATREF_OPERATIONS(QUATREF_ROW)
+#undef QUATREF_ROW
             // The 24 Euler sequences: one function each way, given the
             // sequence's name ("intrinsic_zyx"; CONVENTIONS.md section 13).
             if (const std::string seq = euler_sequence_of(op); !seq.empty()) {
