@@ -402,6 +402,90 @@ inline double angle_between(const quat& a, const quat& b) {
     return 2 * std::atan2(detail::length({d.x, d.y, d.z}), std::fabs(d.w));
 }
 
+// ---- the rotation between two directions (CONVENTIONS.md section 15) ----------
+namespace detail {
+/// v 2^-k with max |v_i| in [1, 2), for a finite non-zero v: exact, except that
+/// components more than 2^1022 below the largest may round (towards zero).
+struct scaled_vec3 {
+    vec3 s;
+    int k;
+};
+inline scaled_vec3 scaled_direction(const vec3& v) {
+    const int k = scale_exponent(v.x, v.y, v.z, 0);
+    return {{std::ldexp(v.x, -k), std::ldexp(v.y, -k), std::ldexp(v.z, -k)}, k};
+}
+/// The half turn taking s to -s (section 15): about s x e_k, e_k the basis
+/// vector of s's component of smallest magnitude (the first of ties), with the
+/// canonical sign. The components of s x e_k are those of s (exact);
+/// |s x e_k|^2 >= 2/3 |s|^2 >= 2/3 for a scaled s, so unit() is exact but for
+/// its own roundings: within 2u in rotation angle, | |q| - 1 | within 4u.
+inline quat half_turn_perpendicular_to(const vec3& s) {
+    const double x = std::fabs(s.x), y = std::fabs(s.y), z = std::fabs(s.z);
+    const vec3 n = x <= y && x <= z ? vec3{0, s.z, -s.y} : y <= z ? vec3{-s.z, 0, s.x} : vec3{s.y, -s.x, 0};
+    return canonical(unit({0, n.x, n.y, n.z}, "from_two_vectors"));
+}
+}  // namespace detail
+
+/// The unit quaternion, w >= 0, of the shortest-arc rotation taking the
+/// direction of a to that of b: R(q) a/|a| = b/|b| (CONVENTIONS.md section 15).
+/// Parallel: the identity; antiparallel: the half turn about a x e_k (e_k the
+/// basis vector of a's component of smallest magnitude, first of ties),
+/// canonical sign. Refuses NaN, infinity and a zero a or b.
+///
+/// Evaluation: a and b scaled by powers of two (max |component| in [1, 2);
+/// only directions matter); [-s.t, s x t] = [0, s] (.) [0, t] from the
+/// correctly rounded product (accurate.hpp), so the cross product's
+/// components carry one rounding each, relative, even where they cancel;
+/// X = [|s||t| + s.t, s x t], its scalar part as |s x t|^2 / (|s||t| - s.t)
+/// when s.t < 0 (Lagrange's identity: no cancellation), then X / |X|.
+///
+/// Bound (rotation metric, vectors/README.md; first order in u = 2^-53), with
+/// theta the angle between a and b, psi = atan2(W, |v|) the direction of X in
+/// its (w, |v|) plane (2 psi = pi - theta), and the relative error r of W/|v|
+/// moving psi by r sin(theta)/2:
+///  - v_i within u relative (correct rounding): |v| within u, v's direction
+///    within u (weighted by cos psi = sin(theta/2) in the 4-D angle);
+///  - |s||t| = sqrt(|s|^2 |t|^2) within 4.5u (gamma_3 twice, the product,
+///    halved by the root, and the root's u); s.t within u of itself;
+///  - s.t >= 0: W = |s||t| + s.t within (4.5u|s||t| + u s.t)/W + u <= 5.5u,
+///    so W/|v| within 6.5u; s.t < 0: |v|^2 (computed) within 3u of |v~|^2,
+///    |s||t| - s.t within 4.5u + u = 5.5u, the division u: W/|v| within
+///    u + 3u + 5.5u + u = 10.5u;
+///  - the 4-D angle of X~ from X is at most sqrt((r sin(theta)/2)^2 +
+///    (u sin(theta/2))^2): at most 3.33u (theta <= pi/2) and 5.30u (theta >
+///    pi/2, the maximum of 27.56 sin^2 + sin^2(theta/2) near theta = pi/2);
+///  - unit(): one division per component, u more; the rotation angle is twice
+///    the 4-D angle: at most 2 (5.30 + 1) u = 12.6u; | |q| - 1 | <= 4u.
+/// So 12.6u at every angle, down to one ulp from antiparallel: the problem's
+/// conditioning, 1/sin(phi/2) (phi the angle between -a and b), acts on input
+/// perturbations only, and the inputs are taken as exact. Underflow (products
+/// of scaled components below 2^-968: components more than 2^484 below their
+/// vector's largest, or the scaling of components more than 2^1022 below it)
+/// perturbs the scaled inputs' directions by 2^-1074 each, v and s.t by
+/// 1.25 2^-1073 per component and the rest by 2^-1072 against |X| >= 2
+/// sin(phi/2): a rotation of at most 13.2 2^-1073 rad / sin(phi/2) (the factor
+/// pi/2 of 2 arcsin(x) <= pi x included, so that it holds where the term is not
+/// small), below 2^-1068 rad: the full bound is 12.6u + 2^-1015 u / sin(phi/2).
+/// Exactly antiparallel inputs (phi = 0) give the half turn within 4u when the
+/// scaling is exact.
+inline quat from_two_vectors(const vec3& a, const vec3& b) {
+    constexpr const char* op = "from_two_vectors";
+    detail::require_finite(a, op);
+    detail::require_finite(b, op);
+    if (a.x == 0 && a.y == 0 && a.z == 0) detail::refuse(op, "a is the zero vector (it has no direction)");
+    if (b.x == 0 && b.y == 0 && b.z == 0) detail::refuse(op, "b is the zero vector (it has no direction)");
+    const vec3 s = detail::scaled_direction(a).s, t = detail::scaled_direction(b).s;
+    const quat p = product_accurate({0, s.x, s.y, s.z}, {0, t.x, t.y, t.z});  // [-s.t, s x t]
+    const double d = -p.w;
+    if (p.x == 0 && p.y == 0 && p.z == 0) return d > 0 ? quat{1, 0, 0, 0} : detail::half_turn_perpendicular_to(s);
+    const double n = std::sqrt(detail::sum_sq(s) * detail::sum_sq(t));  // |s||t| in [1, 12]
+    if (d >= 0) return detail::unit({n + d, p.x, p.y, p.z}, op);       // W >= 1: |X|^2 in range
+    // s x t scaled to max |v_i| in [1, 2) (it may be as small as 2^-1074); W 2^-k
+    // = |v|^2 2^k / (n - d) <= |v| 2^-k, as W <= |v|^2 / n <= |v|.
+    const auto [v, k] = detail::scaled_direction({p.x, p.y, p.z});
+    return detail::unit({std::ldexp(detail::sum_sq(v) / (n - d), k), v.x, v.y, v.z}, op);
+}
+
 /// The library's version.
 const char* version();
 
