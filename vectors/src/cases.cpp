@@ -8,6 +8,12 @@
 // list — the evaluation order of function arguments is unspecified (gcc and
 // clang differ), so draws go into named variables or braced lists, whose
 // elements are evaluated in order.
+//
+// This file: the double source, the notes, build_cases() — a dispatcher over
+// the table of family builders (cases_support.hpp; one file per group of
+// families: cases_algebra, cases_rotation, cases_kinematics, cases_euler,
+// cases_rodrigues.cpp, with the shared helpers in cases_support.cpp) — and
+// the flags and ambiguities it reads off every family's finished inputs.
 #include <quatref/vectors/cases.hpp>
 
 #include <quatref/vectors/exact_facts.hpp>
@@ -18,128 +24,12 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <functional>
-#include <limits>
+#include <iterator>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
 
 namespace quatref::vec {
-
-namespace cases_detail {
-
-double rd(const mp& x) { return static_cast<double>(x); }  // correctly rounded (mpfr_get_d, nearest)
-
-Q unit_random(double_source& s) {
-    // Marsaglia (1972): two points in the unit disc give a uniform point on S^3.
-    double x1, x2, x3, x4, s1, s2;
-    do x1 = s.uniform(), x2 = s.uniform(), s1 = x1 * x1 + x2 * x2;
-    while (s1 >= 1 || s1 == 0);
-    do x3 = s.uniform(), x4 = s.uniform(), s2 = x3 * x3 + x4 * x4;
-    while (s2 >= 1 || s2 == 0);
-    const mp f = sqrt((mp(1) - mp(s1)) / mp(s2));
-    return {x1, x2, rd(mp(x3) * f), rd(mp(x4) * f)};
-}
-
-V unit_axis(double_source& s) {
-    double x, y, z, n;
-    do x = s.uniform(), y = s.uniform(), z = s.uniform(), n = x * x + y * y + z * z;
-    while (n >= 1 || n < 1e-6);
-    const mp len = sqrt(mp(x) * mp(x) + mp(y) * mp(y) + mp(z) * mp(z));
-    return {rd(mp(x) / len), rd(mp(y) / len), rd(mp(z) / len)};
-}
-
-/// [cos(a/2), sin(a/2) n] for a unit axis n, with the half-angle trig in MPFR.
-/// `angle` is given in MPFR so that pi - 2^-40 is meant exactly.
-Q rotation(const V& n, const mp& angle) {
-    const mp h = angle / mp(2);
-    const mp c = cos(h), sn = sin(h);
-    return {rd(c), rd(sn * mp(n[0])), rd(sn * mp(n[1])), rd(sn * mp(n[2]))};
-}
-
-Q scaled(const Q& q, int k) {
-    Q r = q;
-    for (double& x : r) x = std::ldexp(x, k);
-    return r;
-}
-
-V random_vec(double_source& s) { return {s.uniform(), s.uniform(), s.uniform()}; }
-Q random_quat(double_source& s) { return {s.uniform(), s.uniform(), s.uniform(), s.uniform()}; }
-double random_subnormal(double_source& s) {
-    const double x = std::bit_cast<double>(s.below((1ull << 52) - 1) + 1);
-    return s.coin() ? -x : x;
-}
-
-/// The active rotation matrix of q (any non-zero q), exact in MPFR, rounded once.
-std::vector<double> matrix_of(const Q& q, bool passive) {
-    using namespace quatref::ref;
-    const mat3<mp> R = active_matrix(quat<mp>{mp(q[0]), mp(q[1]), mp(q[2]), mp(q[3])});
-    std::vector<double> m(9);
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            m[static_cast<std::size_t>(3 * i + j)] = rd(passive ? R.m[j][i] : R.m[i][j]);
-    return m;
-}
-
-double trace9(const std::vector<double>& m) { return m[0] + m[4] + m[8]; }
-
-
-/// Quaternion inputs of every class, for operations on one quaternion.
-/// `domain` adds the classes that must be refused (zero, non-finite).
-void quaternion_classes(builder& b, long n, bool domain, bool rotation_like,
-                        const std::function<values(const Q&)>& wrap) {
-    auto& s = b.src();
-    for (long i = 0; i < n; ++i) b.add(wrap(random_quat(s)), {"Random"}, "components uniform in [-1, 1)");
-    for (long i = 0; i < n / 2; ++i) b.add(wrap(unit_random(s)), {"Random"}, "uniform rotation (unit to rounding)");
-    for (long i = 0; i < n / 4; ++i) {
-        const int k = static_cast<int>(s.below(61)) - 30;
-        b.add(wrap(scaled(unit_random(s), k == 0 ? 7 : k)), {"NonUnit"}, "unit quaternion times 2^k, |k| <= 30");
-    }
-    for (long i = 0; i < n / 8; ++i) {
-        const int kh = 900 + static_cast<int>(s.below(100));
-        b.add(wrap(scaled(unit_random(s), kh)), {"Huge", "NonUnit"}, "norm 2^900 .. 2^1000: squares overflow");
-        const int kt = -1000 + static_cast<int>(s.below(100));
-        b.add(wrap(scaled(unit_random(s), kt)), {"Tiny", "NonUnit"}, "norm 2^-1000 .. 2^-900: squares underflow");
-        Q q = random_quat(s);
-        const std::size_t at = s.below(4);
-        q[at] = random_subnormal(s);
-        b.add(wrap(scaled(q, -1020)), {"Subnormal", "Tiny", "NonUnit"}, "components near and below the normal range");
-        Q w(4);
-        for (double& x : w) x = s.with_exponent(-500, 500);
-        b.add(wrap(w), {"WideRange", "NonUnit"}, "components with exponents from -500 to 500");
-        Q bits(4);
-        for (double& x : bits) x = s.any_finite();
-        b.add(wrap(bits), {"RandomBits", "NonUnit"}, "components from random bit patterns: any exponent");
-    }
-    if (rotation_like) {
-        for (int k = 10; k <= 60; k += 5) {
-            b.add(wrap(rotation(unit_axis(s), mp(1) / pow(mp(2), k))), {"NearIdentity"},
-                  "rotation by 2^-" + std::to_string(k) + " rad");
-            b.add(wrap(rotation(unit_axis(s), quatref::ref::pi<mp>() - mp(1) / pow(mp(2), k))), {"NearPi"},
-                  "rotation by pi - 2^-" + std::to_string(k) + " rad");
-        }
-        for (int i = 0; i < 6; ++i) {
-            const V a = unit_axis(s);
-            b.add(wrap({0.0, a[0], a[1], a[2]}), {"ExactlyPi"}, "w = 0 exactly: a half turn");
-        }
-        b.add(wrap({1, 0, 0, 0}), {"Structured", "Identity"}, "the identity");
-        b.add(wrap({-1, 0, 0, 0}), {"Structured", "Identity"}, "-1, the identity's other sign");
-        b.add(wrap({0, 1, 0, 0}), {"Structured", "ExactlyPi"}, "half turn about x");
-        b.add(wrap({0, 0, 0, -1}), {"Structured", "ExactlyPi"}, "half turn about z, negative sign");
-        b.add(wrap({0.5, 0.5, 0.5, 0.5}), {"Structured"}, "120 degrees about (1,1,1)");
-        b.add(wrap({0.5, -0.5, 0.5, -0.5}), {"Structured"}, "120 degrees, mixed signs");
-        const double h = rd(sqrt(mp(1) / mp(2)));
-        b.add(wrap({h, h, 0, 0}), {"Structured"}, "quarter turn about x");
-        b.add(wrap({h, 0, 0, -h}), {"Structured"}, "quarter turn about -z");
-        b.add(wrap({-h, 0, h, 0}), {"Structured"}, "quarter turn about -y, negative w");
-    }
-    if (domain) {
-        b.add(wrap({0, 0, 0, 0}), {"ZeroQuaternion"}, "the zero quaternion");
-        b.add(wrap({-0.0, 0, -0.0, 0}), {"ZeroQuaternion"}, "signed zeros");
-        b.add(wrap({nan_, 0, 0, 0}), {"NonFinite"}, "NaN component");
-        b.add(wrap({1, inf, 0, 0}), {"NonFinite"}, "infinite component");
-        b.add(wrap({0.5, 0.5, -inf, nan_}), {"NonFinite"}, "infinity and NaN");
-    }
-}
-
-}  // namespace cases_detail
 
 using namespace cases_detail;
 
@@ -250,279 +140,38 @@ double to_binary32_input(double x) {
     return static_cast<double>(static_cast<float>(m));
 }
 
-std::vector<test_case> build_cases(const operation_info& op, const convention_spec& conv, std::uint64_t seed,
-                                   long n, bool curated) {
-    builder b(op, conv, seed);
-    auto& s = b.src();
-    const std::string& name = op.name;
-    auto one = [](const Q& q) { return values{q}; };
+namespace cases_detail {
 
-    if (name == "add" || name == "subtract" || name == "product" || name == "error_quaternion") {
-        const bool domain = name == "error_quaternion";
-        for (long i = 0; i < n; ++i) b.add({random_quat(s), random_quat(s)}, {"Random"}, "components in [-1, 1)");
-        for (long i = 0; i < n / 2; ++i) b.add({unit_random(s), unit_random(s)}, {"Random"}, "two uniform rotations");
-        for (long i = 0; i < n / 4; ++i) {
-            const int k1 = static_cast<int>(s.below(41)) - 20, k2 = static_cast<int>(s.below(41)) - 20;
-            b.add({scaled(unit_random(s), k1 ? k1 : 3), scaled(unit_random(s), k2 ? k2 : -3)}, {"NonUnit"},
-                  "unit quaternions times 2^k1, 2^k2");
-        }
-        for (long i = 0; i < n / 8; ++i) {
-            const int k = 400 + static_cast<int>(s.below(100));
-            b.add({scaled(unit_random(s), k), scaled(unit_random(s), name == "add" || name == "subtract" ? k : -k)},
-                  {"Huge", "NonUnit"}, "magnitudes 2^400 .. 2^500");
-            b.add({scaled(unit_random(s), -k), scaled(unit_random(s), name == "add" || name == "subtract" ? -k : -200)},
-                  {"Tiny", "NonUnit"}, "magnitudes 2^-500 .. 2^-400 (and 2^-200)");
-            Q a = random_quat(s), c = random_quat(s);
-            const std::size_t at = s.below(4);
-            a[at] = random_subnormal(s);
-            b.add({a, c}, {"Subnormal"}, "a subnormal component among ordinary ones");
-            Q w(4), z(4);
-            for (double& x : w) x = s.with_exponent(-250, 250);
-            for (double& x : z) x = s.with_exponent(-250, 250);
-            b.add({w, z}, {"WideRange", "NonUnit"}, "components with exponents from -250 to 250");
-        }
-        if (name == "product" || name == "subtract") {
-            for (long i = 0; i < n / 4; ++i) {  // a (.) b with a nearly (x) or exactly a multiple of b*'s inverse
-                const Q a = unit_random(s);
-                const Q c = {a[0], -a[1], -a[2], -a[3]};
-                Q bq = name == "product" ? c : a;
-                const std::size_t at = s.below(4);
-                bq[at] += std::ldexp(s.uniform(), -30);
-                b.add({a, bq}, {"Cancellation"},
-                      name == "product" ? "a (.) ~a*: the vector part cancels" : "a - ~a: every component cancels");
-            }
-        }
-        if (domain) {
-            b.add({unit_random(s), Q{0, 0, 0, 0}}, {"ZeroQuaternion"}, "desired attitude is zero");
-            b.add({unit_random(s), Q{nan_, 0, 0, 1}}, {"NonFinite"}, "NaN in the desired attitude");
-            b.add({Q{inf, 0, 0, 1}, unit_random(s)}, {"NonFinite"}, "infinity in the current attitude");
-            for (int k = 10; k <= 50; k += 10) {
-                const Q q = unit_random(s);
-                const Q d = rotation(unit_axis(s), mp(1) / pow(mp(2), k));
-                const quatref::ref::quat<mp> qm{mp(q[0]), mp(q[1]), mp(q[2]), mp(q[3])},
-                    dm{mp(d[0]), mp(d[1]), mp(d[2]), mp(d[3])};
-                const auto p = quatref::ref::hamilton(qm, dm);
-                b.add({q, Q{rd(p.w), rd(p.x), rd(p.y), rd(p.z)}}, {"NearlyEqual"},
-                      "desired attitude 2^-" + std::to_string(k) + " rad from the current one");
-            }
-        }
-        if (curated) {
-            b.add({Q{0, 1, 0, 0}, Q{0, 0, 1, 0}}, {"Structured"}, "i and j");
-            b.add({Q{0, 0, 1, 0}, Q{0, 1, 0, 0}}, {"Structured"}, "j and i");
-            b.add({Q{1, 2, 3, 4}, Q{5, 6, 7, 8}}, {"Structured"}, "small integers");
-        }
-    } else if (name == "scale") {
-        for (long i = 0; i < n; ++i) b.add({{s.uniform()}, random_quat(s)}, {"Random"}, "s and components in [-1, 1)");
-        for (long i = 0; i < n / 4; ++i) {
-            b.add({{s.with_exponent(400, 500)}, scaled(random_quat(s), 400)}, {"Huge"}, "s ~ 2^450, |a| ~ 2^400");
-            b.add({{s.with_exponent(-500, -400)}, scaled(random_quat(s), -500)}, {"Tiny", "Subnormal"},
-                  "products in the subnormal range");
-        }
-    } else if (name == "conjugate") {
-        quaternion_classes(b, n, false, false, one);
-    } else if (name == "squared_norm" || name == "norm" || name == "normalize" || name == "inverse") {
-        const bool domain = name == "normalize" || name == "inverse";
-        quaternion_classes(b, n, domain, name == "normalize", one);
-        if (!domain) b.add({Q{0, 0, 0, 0}}, {"ZeroQuaternion"}, "zero has norm zero (a valid answer)");
-    } else if (name == "to_axis_angle" || name == "to_rotation_vector" || name == "to_matrix" || name == "log" ||
-               name == "exp") {
-        const bool domain = name != "exp";
-        quaternion_classes(b, n, domain, name != "exp", one);
-        if (name == "exp") {
-            for (int k = 10; k <= 60; k += 10)
-                b.add({Q{s.uniform(), std::ldexp(s.uniform(), -k), 0, std::ldexp(s.uniform(), -k)}}, {"SmallAngle"},
-                      "vector part ~ 2^-" + std::to_string(k));
-            b.add({Q{0.5, 0, 0, 0}}, {"ZeroVector"}, "a real quaternion");
-            b.add({Q{-3, 0, 0, 0}}, {"ZeroVector"}, "a negative real quaternion");
-            for (int i = 0; i < 8; ++i)
-                b.add({Q{s.uniform(-20, 20), s.uniform(-50, 50), s.uniform(-50, 50), s.uniform(-50, 50)}},
-                      {"AngleAbovePi"}, "|v| up to 87: many turns");
-        }
-        if (name == "log") {
-            for (auto& c : b.take()) {  // a negative real has many logarithms: leave those out
-                const auto& q = c.inputs[0];
-                if (!(q[1] == 0 && q[2] == 0 && q[3] == 0 && q[0] < 0)) b.add(c.inputs, c.flags, c.comment);
-            }
-        }
-    } else if (name == "rotate") {
-        quaternion_classes(b, n, true, true, [&](const Q& q) { return values{q, random_vec(s)}; });
-        for (long i = 0; i < n / 8; ++i) {
-            b.add({unit_random(s), scaled(random_vec(s), 900)}, {"Huge"}, "vector ~ 2^900");
-            b.add({unit_random(s), scaled(random_vec(s), -1000)}, {"Tiny"}, "vector ~ 2^-1000");
-        }
-        b.add({unit_random(s), V{nan_, 0, 1}}, {"NonFinite"}, "NaN in the vector");
-    } else if (name == "from_axis_angle") {
-        for (long i = 0; i < n; ++i)
-            b.add({unit_axis(s), {s.uniform(-3.14159, 3.14159)}}, {"Random"}, "unit axis, angle in (-pi, pi)");
-        for (long i = 0; i < n / 4; ++i) {
-            const int k = static_cast<int>(s.below(41)) - 20;
-            b.add({scaled(random_vec(s), k), {s.uniform(-3, 3)}}, {"NonUnit"}, "axis of any length: it is normalised");
-            b.add({unit_axis(s), {s.uniform(-1000, 1000)}}, {"AngleAbovePi"}, "angle up to 1000 rad");
-        }
-        for (int k = 10; k <= 60; k += 5) {
-            b.add({unit_axis(s), {std::ldexp(1.0, -k)}}, {"NearIdentity"}, "angle 2^-" + std::to_string(k));
-            b.add({unit_axis(s), {rd(quatref::ref::pi<mp>() - mp(1) / pow(mp(2), k))}}, {"NearPi"},
-                  "angle pi - 2^-" + std::to_string(k) + " (rounded)");
-        }
-        b.add({V{1, 0, 0}, {rd(quatref::ref::pi<mp>())}}, {"NearPi"}, "angle = double(pi), just below pi");
-        b.add({V{0, 0, 0}, {1.0}}, {"ZeroAxis"}, "zero axis");
-        b.add({V{0, 0, 0}, {0.0}}, {"ZeroAxis"}, "zero axis, zero angle");
-        b.add({V{1, 0, 0}, {nan_}}, {"NonFinite"}, "NaN angle");
-        b.add({V{inf, 0, 0}, {1.0}}, {"NonFinite"}, "infinite axis");
-        b.add({scaled(unit_axis(s), 1000), {1.0}}, {"Huge", "NonUnit"}, "axis of length 2^1000");
-        b.add({scaled(unit_axis(s), -1060), {1.0}}, {"Subnormal", "NonUnit"}, "subnormal axis");
-    } else if (name == "from_matrix") {
-        const bool passive = conv.sense == "passive";
-        auto mat = [&](const Q& q) { return matrix_of(q, passive); };
-        for (long i = 0; i < n; ++i) {
-            const auto m = mat(unit_random(s));
-            std::vector<std::string> f = {"Random"};
-            if (trace9(m) < 0) f.push_back("TraceNegative");
-            b.add({m}, f, "the rounded matrix of a uniform rotation");
-        }
-        for (int k = 10; k <= 50; k += 10) {
-            b.add({mat(rotation(unit_axis(s), mp(1) / pow(mp(2), k)))}, {"NearIdentity"},
-                  "rotation by 2^-" + std::to_string(k));
-            b.add({mat(rotation(unit_axis(s), quatref::ref::pi<mp>() - mp(1) / pow(mp(2), k)))},
-                  {"NearPi", "TraceNegative"}, "rotation by pi - 2^-" + std::to_string(k));
-        }
-        for (int i = 0; i < 4; ++i) {  // each Shepperd branch as the only good pivot: a half turn about axis i
-            Q q = {0, 0, 0, 0};
-            q[static_cast<std::size_t>(i)] = 1;
-            b.add({mat(q)}, {"Structured", i ? "ExactlyPi" : "Identity"}, "pivot q" + std::to_string(i) + " only");
-        }
-        const double h = 0.5;
-        b.add({mat({h, h, h, h})}, {"Structured", "ShepperdBoundary"}, "all four pivots equal");
-        b.add({mat({0, 0.6, 0.8, 0})}, {"Structured", "ExactlyPi", "TraceNegative"}, "half turn about (0.6, 0.8, 0)");
-        for (long i = 0; i < n / 8; ++i) {  // two equal largest components
-            // a >= rest needs a^2 >= (1 - c^2) / 3; rest^2 = 1 - 2 a^2 - c^2 >= 0 needs a^2 <= (1 - c^2) / 2.
-            const double a = s.uniform(0.58, 0.68), c = s.uniform(-0.2, 0.2);
-            const mp rest = sqrt(mp(1) - mp(2) * mp(a) * mp(a) - mp(c) * mp(c));
-            const std::size_t p = s.below(4), q2 = (p + 1 + s.below(3)) % 4;
-            Q q = {0, 0, 0, 0};
-            q[p] = a;
-            q[q2] = s.coin() ? a : -a;
-            std::size_t others[2], k = 0;
-            for (std::size_t j = 0; j < 4; ++j)
-                if (j != p && j != q2) others[k++] = j;
-            q[others[0]] = c;
-            q[others[1]] = rd(rest);
-            b.add({mat(q)}, {"ShepperdBoundary"}, "two equal largest |q_i|");
-        }
-        for (long i = 0; i < n / 4; ++i) {
-            auto m = mat(unit_random(s));
-            const int k = 10 + static_cast<int>(s.below(20));
-            for (double& e : m) e += std::ldexp(s.uniform(), -k);
-            b.add({m}, {"NonOrthogonal"}, "rotation + 2^-" + std::to_string(k) + " noise");
-        }
-        {
-            auto m = mat(unit_random(s));
-            for (double& e : m) e *= 3;
-            b.add({m}, {"NonOrthogonal"}, "3 times a rotation");
-            auto r = mat(unit_random(s));
-            for (double& e : r) e = -e;
-            b.add({r}, {"Reflection"}, "minus a rotation");
-            b.add({std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, -1}}, {"Reflection", "Structured"}, "diag(1, 1, -1)");
-            auto sw = mat(unit_random(s));
-            for (int j = 0; j < 3; ++j) std::swap(sw[static_cast<std::size_t>(j)], sw[static_cast<std::size_t>(3 + j)]);
-            b.add({sw}, {"Reflection"}, "a rotation with two rows swapped");
-            b.add({std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 0}}, {"Singular", "Structured"}, "diag(1, 1, 0)");
-            b.add({std::vector<double>{1, 2, 3, 2, 4, 6, 0, 0, 1}}, {"Singular"}, "two parallel rows");
-            auto bad = mat(unit_random(s));
-            bad[4] = nan_;
-            b.add({bad}, {"NonFinite"}, "NaN entry");
-            bad[4] = inf;
-            b.add({bad}, {"NonFinite"}, "infinite entry");
-        }
-    } else if (name == "derivative") {
-        for (long i = 0; i < n; ++i) b.add({unit_random(s), random_vec(s)}, {"Random"}, "unit q, rate in [-1, 1)");
-        for (long i = 0; i < n / 4; ++i) {
-            const int k = static_cast<int>(s.below(41)) - 20;
-            b.add({random_quat(s), scaled(random_vec(s), k)}, {"NonUnit"}, "any q, rate 2^-20 .. 2^20");
-        }
-        b.add({unit_random(s), V{0, 0, 0}}, {"ZeroRate"}, "zero rate");
-    } else if (name == "propagate") {
-        for (long i = 0; i < n; ++i)
-            b.add({unit_random(s), random_vec(s), {s.uniform(0, 1)}}, {"Random"}, "unit q, rate in [-1, 1), dt < 1");
-        for (long i = 0; i < n / 4; ++i) {
-            b.add({random_quat(s), random_vec(s), {s.uniform(0, 1)}}, {"NonUnit"}, "any q");
-            const int ks = -10 - static_cast<int>(s.below(50));
-            b.add({unit_random(s), scaled(random_vec(s), ks), {s.uniform(0, 1)}}, {"SmallAngle"},
-                  "tiny rate: no 0/0 in sin(|w| dt/2)/|w|");
-            const int kl = 3 + static_cast<int>(s.below(4));
-            b.add({unit_random(s), scaled(random_vec(s), kl), {s.uniform(1, 2)}}, {"LargeStep"}, "|w| dt up to 100");
-        }
-        b.add({unit_random(s), V{0, 0, 0}, {0.01}}, {"ZeroRate"}, "zero rate: the identity step");
-        b.add({unit_random(s), V{0, -0.0, 0}, {1.0}}, {"ZeroRate"}, "zero rate with a signed zero");
-        b.add({unit_random(s), V{nan_, 0, 0}, {0.01}}, {"NonFinite"}, "NaN rate");
-        b.add({unit_random(s), V{0, 0, 1}, {inf}}, {"NonFinite"}, "infinite dt");
-    } else if (name == "from_rotation_vector") {
-        for (long i = 0; i < n; ++i) b.add({random_vec(s)}, {"Random"}, "components in [-1, 1)");
-        for (long i = 0; i < n / 4; ++i) {
-            const int k = 2 + static_cast<int>(s.below(8));
-            b.add({scaled(random_vec(s), k)}, {"AngleAbovePi"}, "length up to 1000");
-        }
-        for (int k = 10; k <= 60; k += 5)
-            b.add({scaled(unit_axis(s), -k)}, {"SmallAngle", "NearIdentity"}, "length 2^-" + std::to_string(k));
-        b.add({V{0, 0, 0}}, {"ZeroVector"}, "zero: the identity");
-        b.add({V{nan_, 0, 0}}, {"NonFinite"}, "NaN");
-    } else if (name == "slerp" || name == "angle_between") {
-        const bool sl = name == "slerp";
-        auto t = [&]() { return std::vector<double>{s.uniform(0, 1)}; };
-        auto wrap = [&](const Q& a, const Q& c, std::vector<double> tt) {
-            values v{a, c};
-            if (sl) v.push_back(std::move(tt));
-            return v;
-        };
-        for (long i = 0; i < n; ++i) {
-            const Q a = unit_random(s), c = unit_random(s);
-            double d = 0;
-            for (std::size_t j = 0; j < 4; ++j) d += a[j] * c[j];
-            std::vector<std::string> f = {"Random"};
-            if (d < 0) f.push_back("Antipodal");
-            b.add(wrap(a, c, t()), f, "two uniform rotations");
-        }
-        for (long i = 0; i < n / 4; ++i) {
-            const Q a = scaled(unit_random(s), 5), c = scaled(unit_random(s), -7);
-            b.add(wrap(a, c, t()), {"NonUnit"}, "non-unit inputs");
-            if (sl) {
-                const Q a2 = unit_random(s), c2 = unit_random(s);
-                b.add(wrap(a2, c2, {s.uniform(-2, 3)}), {"Extrapolation"}, "t in [-2, 3)");
-            }
-        }
-        for (int k = 20; k <= 60; k += 5) {
-            const Q a = unit_random(s), d = rotation(unit_axis(s), mp(1) / pow(mp(2), k));
-            const quatref::ref::quat<mp> am{mp(a[0]), mp(a[1]), mp(a[2]), mp(a[3])}, dm{mp(d[0]), mp(d[1]), mp(d[2]), mp(d[3])};
-            const auto p = quatref::ref::hamilton(am, dm);
-            const Q c = {rd(p.w), rd(p.x), rd(p.y), rd(p.z)};
-            b.add(wrap(a, c, {0.25}), {"NearlyEqual"}, "2^-" + std::to_string(k) + " rad apart");
-            b.add(wrap(a, Q{-c[0], -c[1], -c[2], -c[3]}, {0.75}), {"NearlyEqual", "Antipodal"},
-                  "2^-" + std::to_string(k) + " rad apart, opposite signs");
-        }
-        if (sl) {
-            const Q a = unit_random(s), c = unit_random(s);
-            b.add(wrap(a, c, {0.0}), {"Structured"}, "t = 0");
-            b.add(wrap(a, c, {1.0}), {"Structured"}, "t = 1");
-            b.add(wrap(Q{1, 0, 0, 0}, Q{0, 1, 0, 0}, {0.5}), {"Orthogonal"}, "identity and a half turn",
-                  "EitherArcAtOrthogonal");
-            b.add(wrap(Q{0.5, 0.5, 0.5, 0.5}, Q{0.5, -0.5, -0.5, 0.5}, {0.25}), {"Orthogonal"},
-                  "dot product exactly 0", "EitherArcAtOrthogonal");
-        } else {
-            const Q a = unit_random(s);
-            b.add(wrap(a, Q{-a[0], -a[1], -a[2], -a[3]}, {}), {"Antipodal"}, "q and -q: angle 0");
-            b.add(wrap(Q{1, 0, 0, 0}, Q{0, 0, 1, 0}, {}), {"Orthogonal", "Structured"}, "angle pi exactly");
-        }
-        b.add(wrap(Q{0, 0, 0, 0}, unit_random(s), {0.5}), {"ZeroQuaternion"}, "zero first input");
-        b.add(wrap(unit_random(s), Q{nan_, 0, 0, 0}, {0.5}), {"NonFinite"}, "NaN input");
-        if (sl) {
-            const Q a = unit_random(s), c = unit_random(s);
-            b.add(wrap(a, c, {nan_}), {"NonFinite"}, "NaN t");
-        }
-    } else if (!build_parameter_cases(b, op, n)) {
-        throw std::invalid_argument("build_cases: no cases for operation " + name);
-    }
-    // Ambiguities the builder can recognise from the input: a half turn's axis.
-    std::vector<test_case> out = b.take();
+void no_cases_for(const operation_info& op) {
+    throw std::invalid_argument("build_cases: no cases for operation " + op.name);
+}
+
+}  // namespace cases_detail
+
+namespace {
+
+/// Every operation family of the catalogue (operation_info::family, the
+/// vector file vectors/<family>.json) with the builder of its cases.
+constexpr std::pair<std::string_view, family_builder> family_builders[] = {
+    {"algebra", algebra_cases},
+    {"product", product_cases},
+    {"norm", norm_cases},
+    {"axis_angle", axis_angle_cases},
+    {"rotate", rotate_cases},
+    {"matrix", matrix_cases},
+    {"from_matrix", from_matrix_cases},
+    {"error_quaternion", error_quaternion_cases},
+    {"kinematics", kinematics_cases},
+    {"exp_log", exp_log_cases},
+    {"slerp", slerp_cases},
+    {"euler", euler_cases},
+    {"rodrigues", rodrigues_cases},
+};
+
+/// What every family's cases get once built, read off their inputs: the
+/// binary32 mapping, then the flags and ambiguities that depend on it.
+void finish_cases(std::vector<test_case>& out, const operation_info& op, const convention_spec& conv) {
+    const std::string& name = op.name;
     // binary32: every input mapped into float (to_binary32_input), before the
     // flags and ambiguities below are read off the inputs.
     if (conv.single())
@@ -585,6 +234,19 @@ std::vector<test_case> build_cases(const operation_info& op, const convention_sp
                 std::isfinite(q[3]))
                 c.ambiguity = "EitherAxisSignAtPi";
         }
+}
+
+}  // namespace
+
+std::vector<test_case> build_cases(const operation_info& op, const convention_spec& conv, std::uint64_t seed,
+                                   long n, bool curated) {
+    builder b(op, conv, seed);
+    const auto entry = std::find_if(std::begin(family_builders), std::end(family_builders),
+                                    [&](const auto& e) { return e.first == op.family; });
+    if (entry == std::end(family_builders)) no_cases_for(op);
+    entry->second(b, op, n, curated);
+    std::vector<test_case> out = b.take();
+    finish_cases(out, op, conv);
     return out;
 }
 
