@@ -27,6 +27,8 @@ quatref_add_test(reference_euler_test LABEL unit
   SOURCES reference_euler_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_parameters_test LABEL unit
   SOURCES reference_parameters_test.cpp LIBS quatref::reference)
+quatref_add_test(reference_two_vectors_test LABEL unit
+  SOURCES reference_two_vectors_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_errata_test LABEL unit
   SOURCES reference_errata_test.cpp LIBS quatref::reference)
 quatref_add_test(reference_rotation_test LABEL unit
@@ -182,6 +184,7 @@ endif()
 # The accurate product against the exact product of the reference (tests may
 # use reference/, impl/ may not).
 quatref_add_test(fast_accurate_test LABEL unit SOURCES fast_accurate_test.cpp LIBS quatref::fast quatref::reference)
+quatref_add_test(fast_two_vectors_test LABEL unit SOURCES fast_two_vectors_test.cpp LIBS quatref::fast quatref::reference)
 quatref_add_test(fast_parameterizations_test LABEL unit SOURCES fast_parameterizations_test.cpp LIBS quatref::fast)
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 if(Eigen3_FOUND)

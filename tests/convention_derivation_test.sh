@@ -18,7 +18,9 @@
 #  4. the plain-Python example (scalar first) declared scalar_last: one line
 #     naming the storage, exit 2;
 #  5. a convention declared in the greeting is used, and must agree with
-#     --convention.
+#     --convention;
+#  6. contracts (--contract, or contract=SPEC in the greeting): the tests
+#     outside are reported apart, not judged; too few inside is exit 2.
 # Usage: convention_derivation_test.sh QUATREF_BINARY SOURCE_DIR
 set -uo pipefail
 quatref="$1"; src="$2"
@@ -105,6 +107,29 @@ else echo "greeting declares shuster,passive,scalar_last: adopted, exit 0"; fi
 if [ $rc -ne 2 ] || ! grep -q "declares convention shuster/passive/scalar_last in its greeting, but --convention says hamilton/active/scalar_last" "$tmp/out"; then
   say_fail "greeting and --convention disagree: exit $rc, want 2 naming both"; cat "$tmp/out"
 else echo "greeting and --convention disagree: exit 2: $(cat "$tmp/out")"; fi
+
+# 6. Contracts: a to_matrix right only for unit quaternions fails without a
+#    contract (exit 1), passes under --contract unit:4 or its greeting's
+#    contract=unit:4 with the tests outside reported apart (some of which it
+#    would fail), and a contract leaving operations fewer than 20 tests is exit 2.
+unit_subject="python3 $subject hamilton active scalar_first --assume-unit"
+"$quatref" check --exec "$unit_subject" --quiet >/dev/null 2>&1; rc=$?
+[ $rc -eq 1 ] || say_fail "--assume-unit without a contract: exit $rc, want 1"
+"$quatref" check --exec "$unit_subject" --contract unit:4 --json "$tmp/c.json" >"$tmp/out" 2>&1; rc=$?
+read -r contract outside would_fail judged < <(python3 -c "
+import json,sys; d=json.load(open(sys.argv[1]))
+o=[c for c in d['outside_contract'] if c['flag']=='*']
+print(d['contract'], sum(c['run'] for c in o), sum(c['failed'] for c in o), d['tests_run'])" "$tmp/c.json")
+if [ $rc -ne 0 ] || [ "$contract" != unit:4 ] || [ "$outside" -eq 0 ] || [ "$would_fail" -eq 0 ] \
+   || ! grep -q "outside the contract (unit:4): $outside tests run" "$tmp/out"; then
+  say_fail "--contract unit:4: exit $rc, contract $contract, outside $outside, would fail $would_fail"
+else echo "--contract unit:4: exit 0; $judged tests judged, $outside outside the contract ($would_fail would fail), reported apart"; fi
+"$quatref" check --exec "$unit_subject --greet" --quiet >/dev/null 2>&1; rc=$?
+[ $rc -eq 0 ] || say_fail "greeting contract=unit:4: exit $rc, want 0"
+"$quatref" check --exec "$unit_subject" --contract unit:0,finite,moderate --quiet >"$tmp/out" 2>&1; rc=$?
+if [ $rc -ne 2 ] || ! grep -q "leaves fewer than 20 in-contract tests for: .*to_matrix (6 in contract" "$tmp/out"; then
+  say_fail "a contract leaving too few tests: exit $rc, want 2 naming to_matrix"; cat "$tmp/out"
+else echo "a contract leaving too few tests: exit 2 ($(cut -c1-140 "$tmp/out")...)"; fi
 
 # 4. A wrong declaration is named, not drowned.
 "$quatref" check --exec "python3 $src/tools/adapters/python_example.py" --convention hamilton,active,scalar_last \

@@ -33,14 +33,17 @@ long parse_long(const std::string& option, const std::string& text);
 /// --convention SPEC, --timeout S.
 struct subject_options {
     std::string impl, exec, convention;
+    std::string contract;  ///< --contract SPEC: the inputs the subject promises to handle (overrides its own)
     double timeout = 10;
-    /// Consumes argv[i] (and its value) when it is one of the four; false otherwise.
+    /// Consumes argv[i] (and its value) when it is one of the five; false otherwise.
     bool parse(int argc, char** argv, int& i);
     /// Exactly one of --impl and --exec, or usage_error (naming the built-in subjects).
     void require_one(const char* command) const;
     /// The subject; usage_error for an unknown name or convention, std::runtime_error
     /// when a protocol subject cannot be started.
     std::unique_ptr<vec::subject> make() const;
+    /// The same without --contract: the subject as it declares itself.
+    std::unique_ptr<vec::subject> make_declared() const;
     /// For --exec: the same program with quaternions passed on unreordered
     /// (declared scalar first), on which the storage order is probed; null for --impl.
     std::unique_ptr<vec::subject> make_raw() const;

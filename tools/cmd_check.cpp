@@ -112,6 +112,14 @@ int cmd_check(int argc, char** argv) {
                         f.what.c_str(), f.inputs.c_str());
         }
     }
+    // A contract that leaves an operation almost no test would pass it vacuously.
+    if (const auto thin = rep.thin_under_contract(); !thin.empty()) {
+        std::string list;
+        for (const auto& t : thin) list += (list.empty() ? "" : ", ") + t;
+        std::fprintf(stderr, "quatref check: the contract %s leaves fewer than %ld in-contract tests for: %s\n",
+                     rep.contract.str().c_str(), vec::minimum_in_contract_tests, list.c_str());
+        return 2;
+    }
     // An operation the subject answers with no test for its convention would
     // pass unchecked: an input error (the vectors lack a group), exit 2.
     std::string untested;

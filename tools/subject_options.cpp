@@ -23,6 +23,7 @@ bool subject_options::parse(int argc, char** argv, int& i) {
     if (a == "--impl") impl = option_value(argc, argv, i);
     else if (a == "--exec") exec = option_value(argc, argv, i);
     else if (a == "--convention") convention = option_value(argc, argv, i);
+    else if (a == "--contract") contract = option_value(argc, argv, i);
     else if (a == "--timeout") {
         timeout = static_cast<double>(parse_long(a, option_value(argc, argv, i)));
         if (timeout <= 0) throw usage_error("--timeout must be positive (seconds)");
@@ -37,7 +38,35 @@ void subject_options::require_one(const char* command) const {
     throw usage_error(std::string(command) + " needs exactly one of --impl NAME (built-in: " + names + ") or --exec 'COMMAND'");
 }
 
+namespace {
+/// A subject checked under a contract given on the command line.
+class contracted final : public vec::subject {
+public:
+    contracted(std::unique_ptr<vec::subject> s, vec::contract_spec c) : s_(std::move(s)), c_(c) {}
+    std::string name() const override { return s_->name(); }
+    std::string version() const override { return s_->version(); }
+    vec::convention_spec convention() const override { return s_->convention(); }
+    vec::contract_spec contract() const override { return c_; }
+    vec::call_result call(const std::string& op, const vec::values& in) override { return s_->call(op, in); }
+
+private:
+    std::unique_ptr<vec::subject> s_;
+    vec::contract_spec c_;
+};
+}  // namespace
+
 std::unique_ptr<vec::subject> subject_options::make() const {
+    if (contract.empty()) return make_declared();
+    vec::contract_spec c;
+    try {
+        c = vec::parse_contract(contract);
+    } catch (const std::invalid_argument& e) {
+        throw usage_error(e.what());
+    }
+    return std::make_unique<contracted>(make_declared(), c);
+}
+
+std::unique_ptr<vec::subject> subject_options::make_declared() const {
     if (!convention.empty() && exec.empty()) throw usage_error("--convention is for --exec subjects");
     try {
         if (!impl.empty()) return vec::make_builtin_subject(impl);

@@ -2,7 +2,7 @@
 """A protocol subject (tools/PROTOCOL.md) in any of the eight conventions, for
 the checker's convention tests (tests/convention_derivation_test.sh).
 
-    convention_subject.py PRODUCT SENSE STORAGE [--break product|matrix] [--greet]
+    convention_subject.py PRODUCT SENSE STORAGE [--break product|matrix] [--greet] [--assume-unit]
 
 PRODUCT hamilton|shuster, SENSE active|passive, STORAGE scalar_first|scalar_last.
 Each convention's operations are written from their own formulas, not by
@@ -20,7 +20,9 @@ rewrites of the canonical tests are tested against an independent reading):
 --break product answers the other product (a Hamilton product declared
 Shuster, or the reverse); --break matrix answers the other sense's matrix
 (transposed) in to_matrix, rotate and from_matrix. --greet declares the
-convention in the greeting (convention=PRODUCT,SENSE,STORAGE). Every other operation of
+convention in the greeting (convention=PRODUCT,SENSE,STORAGE). --assume-unit
+computes the active matrix without dividing by |q|^2 (right only for unit
+quaternions; with --greet the greeting declares contract=unit:4). Every other operation of
 python_example.py (add, conjugate, norm, normalize, ...) is answered by it.
 """
 import math
@@ -76,6 +78,20 @@ def error_quaternion(q, qd):
     return own_product()(q, inverse(qd))
 
 
+ASSUME_UNIT = "--assume-unit" in sys.argv[4:]
+
+
+def active_matrix(q):
+    """R(q); with --assume-unit, without the division by |q|^2 (right for unit q only)."""
+    if not ASSUME_UNIT:
+        return ex.to_matrix(q)
+    ex.finite(*q)
+    w, x, y, z = q
+    return [w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
+            2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+            2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]
+
+
 def attitude_matrix(q):
     """A(q) of eqs. 19-20, (q0^2 - |v|^2) I + 2 v v^T - 2 q0 [v x], over |q|^2."""
     ex.finite(*q)
@@ -92,7 +108,7 @@ def passive_answers():
 
 
 def to_matrix(q):
-    return attitude_matrix(q) if passive_answers() else ex.to_matrix(q)
+    return attitude_matrix(q) if passive_answers() else active_matrix(q)
 
 
 def rotate(q, v):
@@ -147,6 +163,8 @@ def main():
         line = raw.strip()
         if line.startswith("quatref-protocol"):
             word = f" convention={PRODUCT},{SENSE},{STORAGE}" if GREET else ""
+            if ASSUME_UNIT and GREET:
+                word += " contract=unit:4"
             print(f"hello convention-subject 1.0{word}", flush=True)
         elif line == "quit":
             return

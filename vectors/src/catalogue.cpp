@@ -1,6 +1,10 @@
 #include <quatref/vectors/catalogue.hpp>
 
+#include <quatref/reference/scalar.hpp>
+
+#include <cmath>
 #include <initializer_list>
+#include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
@@ -128,6 +132,75 @@ const operation_info& operation(const std::string& name) {
     for (const auto& op : operations())
         if (op.name == name) return op;
     throw std::invalid_argument("unknown operation '" + name + "'");
+}
+
+std::string contract_spec::str() const {
+    if (any_input()) return "any input";
+    std::string s;
+    auto add = [&](const std::string& w) { s += (s.empty() ? "" : ",") + w; };
+    if (unit_quaternions >= 0) {
+        std::ostringstream k;
+        k << unit_quaternions;
+        add("unit:" + k.str());
+    }
+    if (finite_inputs) add("finite");
+    if (moderate_magnitudes) add("moderate");
+    return s;
+}
+
+contract_spec parse_contract(const std::string& spec) {
+    contract_spec c;
+    std::string word;
+    auto take = [&](const std::string& w) {
+        if (w.empty() || w == "any") return;
+        if (w == "finite") c.finite_inputs = true;
+        else if (w == "moderate") c.moderate_magnitudes = true;
+        else if (w == "unit") c.unit_quaternions = 4;
+        else if (w.rfind("unit:", 0) == 0) {
+            std::size_t used = 0;
+            double k = -1;
+            try {
+                k = std::stod(w.substr(5), &used);
+            } catch (const std::exception&) {
+            }
+            if (used != w.size() - 5 || !(k >= 0) || !std::isfinite(k))
+                throw std::invalid_argument("contract word '" + w + "': unit:K needs a number K >= 0 (u of the precision)");
+            c.unit_quaternions = k;
+        } else {
+            throw std::invalid_argument("unknown contract word '" + w + "' (want unit[:K], finite, moderate, any)");
+        }
+    };
+    for (char ch : spec) {
+        if (ch == ',' || ch == ' ') take(word), word.clear();
+        else word += ch;
+    }
+    take(word);
+    return c;
+}
+
+bool in_contract(const contract_spec& c, const operation_info& op, const values& in, bool single, std::string* why) {
+    auto out = [&](const char* w) {
+        if (why) *why = w;
+        return false;
+    };
+    for (std::size_t i = 0; i < in.size() && i < op.inputs.size(); ++i) {
+        for (double x : in[i]) {
+            if (c.finite_inputs && !std::isfinite(x)) return out("finite inputs");
+            if (c.moderate_magnitudes && x != 0 && !(std::fabs(x) >= 0x1p-64 && std::fabs(x) <= 0x1p64))
+                return out("moderate magnitudes");
+        }
+        if (c.unit_quaternions >= 0 && op.inputs[i].second == kind::quat) {
+            using mp = quatref::ref::mpfr_real_t<40>;  // 136 bits, as the checker measures
+            mp n2 = 0;
+            for (double x : in[i]) {
+                if (!std::isfinite(x)) return out("unit quaternions");
+                n2 += mp(x) * mp(x);
+            }
+            const mp dev = abs(n2 - mp(1)) / ldexp(mp(1), single ? -24 : -53);
+            if (dev > mp(c.unit_quaternions)) return out("unit quaternions");
+        }
+    }
+    return true;
 }
 
 std::vector<double> to_storage(const std::string& storage, const std::vector<double>& q) {

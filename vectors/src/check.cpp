@@ -430,12 +430,14 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
             if (how == use::derived)
                 for (const rewrite r : d.rules) apply(r, *op, inputs, answers);
 
+            const bool inside = in_contract(rep.contract, *op, inputs, conv.single());
+            auto& cellmap = inside ? rep.cells : rep.outside_contract;
             const call_result cr = s.call(opname, inputs);
             // Once per test, for witnesses and failures: as in the file, or as rewritten.
             const std::string inputs_text =
                 how == use::derived ? stated_inputs(*op, inputs, rep.convention.storage) : input_j.dump();
-            std::vector<cell*> targets = {&rep.cells[key]["*"]};
-            for (const auto& f : flags) targets.push_back(&rep.cells[key][f]);
+            std::vector<cell*> targets = {&cellmap[key]["*"]};
+            for (const auto& f : flags) targets.push_back(&cellmap[key][f]);
             for (cell* c : targets) {
                 c->budget = std::max(c->budget, group_budget);
                 c->unit = op->m == metric::ulp ? "ulp" : "u";
@@ -489,8 +491,8 @@ void check_file(check_report& rep, subject& s, const std::filesystem::path& path
                 ok ? ++c->passed : ++c->failed;
                 if (measured) record(*c, err, component_count(cr.outputs), rounded_right, id, inputs_text);
             }
-            if (observe) observe({op, key, id, &inputs, &flags, &cr, measured, err, ok});
-            if (!ok)
+            if (observe) observe({op, key, id, &inputs, &flags, &cr, measured, err, ok, inside});
+            if (!ok && inside)
                 rep.failures.push_back({file, id, t.value("comment", ""), flags, key + ": " + what, inputs_text});
         }
     }
@@ -521,10 +523,26 @@ std::vector<operation_coverage> check_report::coverage() const {
         const std::string prefix = name + " [";
         for (auto it = cells.lower_bound(prefix); it != cells.end() && it->first.rfind(prefix, 0) == 0; ++it)
             c.tests += it->second.at("*").run, na += it->second.at("*").not_available;
-        if (c.tests > 0) c.state = coverage_state::checked;
+        long outside = 0;
+        for (auto it = outside_contract.lower_bound(prefix); it != outside_contract.end() && it->first.rfind(prefix, 0) == 0; ++it)
+            outside += it->second.at("*").run;
+        if (c.tests > 0 || outside > 0) c.state = coverage_state::checked;  // outside only: thin_under_contract says so
         else if (na == 0 && operations_untested.count(name)) c.state = coverage_state::no_tests;
         out.push_back(c);
     }
+    return out;
+}
+
+std::vector<std::string> check_report::thin_under_contract() const {
+    std::vector<std::string> out;
+    if (contract.any_input()) return out;
+    std::map<std::string, long> inside, outside, lacked;
+    auto op_of = [](const std::string& key) { return key.substr(0, key.find(" [")); };
+    for (const auto& [key, flags] : cells) inside[op_of(key)] += flags.at("*").run, lacked[op_of(key)] += flags.at("*").not_available;
+    for (const auto& [key, flags] : outside_contract) outside[op_of(key)] += flags.at("*").run;
+    for (const auto& [op, n] : outside)
+        if (n > 0 && lacked[op] == 0 && inside[op] < minimum_in_contract_tests)
+            out.push_back(op + " (" + std::to_string(inside[op]) + " in contract, " + std::to_string(n) + " outside)");
     return out;
 }
 
@@ -542,6 +560,7 @@ check_report run_check(subject& s, const std::vector<std::filesystem::path>& fil
     rep.subject = s.name();
     rep.version = s.version();
     rep.convention = s.convention();
+    rep.contract = s.contract();
     std::map<std::string, std::string> seen_ids;  // id -> its file: ids are unique across the run
     for (const auto& path : files) {
         // A field of the wrong JSON type anywhere in a file (a number where a
@@ -564,9 +583,11 @@ void merge_into(check_report& total, const check_report& part, std::size_t max_f
     total.operations_untested.insert(part.operations_untested.begin(), part.operations_untested.end());
     if (total.broken == 0) total.first_broken = part.first_broken;
     total.broken += part.broken;
-    for (const auto& [key, flags] : part.cells)
+    if (total.contract.any_input()) total.contract = part.contract;
+    for (auto [from, into] : {std::pair{&part.cells, &total.cells}, std::pair{&part.outside_contract, &total.outside_contract}})
+    for (const auto& [key, flags] : *from)
         for (const auto& [flag, c] : flags) {
-            cell& t = total.cells[key][flag];
+            cell& t = (*into)[key][flag];
             const bool had = !t.errors.empty();
             t.run += c.run, t.passed += c.passed, t.failed += c.failed, t.not_available += c.not_available;
             t.errors.insert(t.errors.end(), c.errors.begin(), c.errors.end());
@@ -611,6 +632,20 @@ std::string report_text(const check_report& r, bool all_flags) {
         if (c.state == coverage_state::checked) os << " (" << c.tests << " tests)";
         os << "\n";
     }
+    if (!r.contract.any_input()) {
+        // The tests outside the declared contract: run, measured, not judged.
+        long n = 0, failed = 0;
+        for (const auto& [key, flags] : r.outside_contract) n += flags.at("*").run, failed += flags.at("*").failed;
+        os << "outside the contract (" << r.contract.str() << "): " << n << " tests run, " << n - failed
+           << " would pass, " << failed << " would fail; not judged\n";
+        for (const auto& [key, flags] : r.outside_contract)
+            for (const auto& [flag, c] : flags) {
+                if (c.run == 0 || (!all_flags && flag != "*" && c.failed == 0)) continue;
+                std::snprintf(line, sizeof line, "  %-46s %-18s %6ld %6ld %6ld %10.3g\n", flag == "*" ? key.c_str() : "",
+                              flag == "*" ? "(all)" : flag.c_str(), c.run, c.passed, c.failed, c.worst);
+                os << line;
+            }
+    }
     os << r.run() << " tests run, " << r.run() - r.failed() << " passed, " << r.failed() << " failed ("
        << r.tests_skipped_convention << " tests of other conventions skipped, " << r.files << " files)\n"
        << "c.rounded: the share of output components with zero error, i.e. correctly rounded (equal to the expected value)\n";
@@ -636,6 +671,14 @@ std::string report_json(const check_report& r) {
                            {"components_correctly_rounded", c.components_correctly_rounded},
                            {"correctly_rounded_share", c.correctly_rounded_share()}});
     j["cells"] = ops;
+    j["contract"] = r.contract.str();
+    nlohmann::ordered_json outside = nlohmann::ordered_json::array();
+    for (const auto& [key, flags] : r.outside_contract)
+        for (const auto& [flag, c] : flags)
+            if (c.run > 0)
+                outside.push_back({{"operation", key}, {"flag", flag}, {"run", c.run}, {"passed", c.passed}, {"failed", c.failed},
+                               {"worst", std::isfinite(c.worst) ? c.worst : 1e308}, {"worst_test", c.worst_id}});
+    j["outside_contract"] = outside;
     nlohmann::ordered_json cov = nlohmann::ordered_json::array();
     for (const auto& c : r.coverage())
         cov.push_back({{"operation", c.operation}, {"status", name_of(c.state)}, {"tests", c.tests}});

@@ -35,6 +35,7 @@ public:
     std::string name() const override { return name_; }
     std::string version() const override { return version_; }
     convention_spec convention() const override { return opt_.convention; }
+    contract_spec contract() const override { return contract_; }
 
     call_result call(const std::string& op, const values& in) override {
         if (pid_ < 0) {
@@ -94,6 +95,14 @@ private:
             stop(false);
             throw std::runtime_error("subject '" + opt_.command + "' greeted with \"" + hello.substr(0, 80) +
                                      "\", expected \"hello NAME VERSION\"");
+        }
+        if (const std::string c = take_greeting_word(version_, "contract="); !c.empty()) {
+            try {
+                contract_ = parse_contract(c);
+            } catch (const std::invalid_argument& e) {
+                stop(false);
+                throw std::runtime_error("subject '" + opt_.command + "' greets with contract=" + c + ": " + e.what());
+            }
         }
         if (!greeted.empty() && !opt_.raw_wire) {
             convention_spec g;
@@ -192,6 +201,7 @@ private:
     pid_t pid_ = -1;
     int in_ = -1, out_ = -1;
     std::string buffer_, name_, version_;
+    contract_spec contract_;  ///< from the greeting (contract=SPEC), else any input
     int restarts_ = 0;
 };
 
@@ -230,26 +240,30 @@ call_result parse_answer(const operation_info& info, const std::string& storage,
     return {call_result::status::ok, std::move(out), {}};
 }
 
-bool parse_hello(const std::string& line, std::string& name, std::string& version, std::string& convention) {
-    std::istringstream is(line);
-    std::string word, rest;
-    name.clear(), version.clear(), convention.clear();
-    is >> word >> name;
-    std::getline(is >> std::ws, rest);
-    // The version is free-form; only a whole word convention=SPEC is taken out.
-    std::istringstream words(rest);
-    std::string w;
-    static const std::string key = "convention=";
+std::string take_greeting_word(std::string& version, const std::string& key) {
+    // The version is free-form; only a whole word KEY=VALUE is taken out.
+    std::istringstream words(version);
+    std::string w, rest, value;
     bool found = false;
     while (words >> w) {
         if (!found && w.rfind(key, 0) == 0) {
-            convention = w.substr(key.size());
+            value = w.substr(key.size());
             found = true;
             continue;
         }
-        version += (version.empty() ? "" : " ") + w;
+        rest += (rest.empty() ? "" : " ") + w;
     }
-    if (!found) version = rest;  // untouched, spacing included
+    if (found) version = rest;  // else untouched, spacing included
+    return value;
+}
+
+bool parse_hello(const std::string& line, std::string& name, std::string& version, std::string& convention) {
+    std::istringstream is(line);
+    std::string word;
+    name.clear(), version.clear();
+    is >> word >> name;
+    std::getline(is >> std::ws, version);
+    convention = take_greeting_word(version, "convention=");
     return word == "hello" && !name.empty();
 }
 

@@ -67,6 +67,30 @@ enum class rewrite {
 };
 const char* name_of(rewrite r);
 
+/// An input contract a subject may declare (issue 18): the inputs it promises
+/// to handle. Whether a test is inside is computed from its inputs alone
+/// (in_contract), never from its flags or comment. The checker judges the
+/// tests inside as always and reports the others apart, unjudged.
+struct contract_spec {
+    /// k >= 0: every quaternion input q has | |q|^2 - 1 | <= k u (u = 2^-53, or
+    /// 2^-24 for binary32 vectors), |q|^2 computed with 136 bits; < 0: any.
+    double unit_quaternions = -1;
+    bool finite_inputs = false;  ///< no NaN or infinite input component
+    /// Every input component is 0 or of magnitude in [2^-64, 2^64]: no squares
+    /// that overflow, underflow or go subnormal in binary64.
+    bool moderate_magnitudes = false;
+    bool any_input() const { return unit_quaternions < 0 && !finite_inputs && !moderate_magnitudes; }
+    std::string str() const;  ///< "unit:4,finite,moderate", "any input"
+    friend bool operator==(const contract_spec&, const contract_spec&) = default;
+};
+/// "unit:K", "unit" (K = 4), "finite", "moderate", "any", separated by commas;
+/// throws std::invalid_argument.
+contract_spec parse_contract(const std::string& spec);
+
+/// The smallest number of in-contract tests an operation may keep under a
+/// declared contract: fewer is an input error, never a vacuous pass.
+inline constexpr long minimum_in_contract_tests = 20;
+
 struct operation_info {
     std::string name;
     std::string family;  ///< the vector file it lives in: vectors/<family>.json
@@ -94,6 +118,12 @@ const operation_info& operation(const std::string& name);
 /// Values of one call: one flat vector of doubles per input or output, quaternions in
 /// canonical scalar-first order (w, x, y, z) whatever the storage order of the file.
 using values = std::vector<std::vector<double>>;
+
+/// Whether the inputs of one call of `op` are inside contract `c` (values
+/// canonical; `single`: binary32 vectors, u = 2^-24); when not and `why` is
+/// given, the first term broken ("unit quaternions within 4 u").
+bool in_contract(const contract_spec& c, const operation_info& op, const values& inputs, bool single,
+                 std::string* why = nullptr);
 
 /// Reorder a quaternion between scalar-first (canonical) and a storage order.
 std::vector<double> to_storage(const std::string& storage, const std::vector<double>& wxyz);

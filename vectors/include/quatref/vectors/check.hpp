@@ -65,8 +65,16 @@ struct check_report {
     std::string subject, version;
     convention_spec convention;
     long files = 0, tests_seen = 0, tests_skipped_convention = 0;
-    /// key: operation + " [" + convention + "]", then flag ("*" for all).
+    /// key: operation + " [" + convention + "]", then flag ("*" for all). The
+    /// tests inside the subject's contract: these are judged.
     std::map<std::string, std::map<std::string, cell>> cells;
+    /// The subject's declared contract, and the tests outside it: run and
+    /// measured as the others, reported apart, never a failure of the check.
+    contract_spec contract;
+    std::map<std::string, std::map<std::string, cell>> outside_contract;
+    /// Operations whose tests the contract leaves fewer than
+    /// minimum_in_contract_tests of (it removed some): "OP (n in contract)".
+    std::vector<std::string> thin_under_contract() const;
     std::vector<failure> failures;  ///< every failure
     /// Tests where the subject broke the protocol (crashed, hung, answered
     /// garbage: call_result::status::broken), and the first of them as
@@ -93,6 +101,7 @@ struct test_observation {
     bool measured = false;               ///< an answer to a valid/acceptable test, measured
     double error = 0;                    ///< when measured, in the metric's unit
     bool passed = false;
+    bool in_contract = true;             ///< inside the subject's contract (else not judged)
 };
 using test_observer = std::function<void(const test_observation&)>;
 

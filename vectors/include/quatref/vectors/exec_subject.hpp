@@ -35,6 +35,10 @@ std::unique_ptr<subject> make_exec_subject(const exec_options& opt);
 /// with a message that says why ("garbage answer: ..."). A NaN or infinity in
 /// an ok answer is an answer (the vectors judge it), not a protocol error.
 call_result parse_answer(const operation_info& op, const std::string& storage, const std::string& line);
+/// Takes a whole word KEY=VALUE (e.g. "contract=") out of a greeting's
+/// version text and returns VALUE (empty when absent). A greeting may carry
+/// "convention=SPEC" and "contract=SPEC" (tools/PROTOCOL.md).
+std::string take_greeting_word(std::string& version, const std::string& key);
 /// The greeting "hello NAME VERSION..." (false when the line is not one).
 /// A word "convention=SPEC" among the version's words is the subject's
 /// declared convention: it goes to `convention` (empty when absent) and is

@@ -10,7 +10,8 @@
 //       static quatref::vec::convention_spec convention() { return {"hamilton", "scalar_first", "active"}; }
 //       static quatref::vec::quat_d product(const quat_d& a, const quat_d& b);   // optional
 //       static quatref::vec::quat_d normalize(const quat_d& a);                   // optional
-//       ...  (every operation of catalogue.hpp, each optional)
+//       ...  (every operation of operation_table.hpp, each optional)
+//       static quatref::vec::contract_spec contract();  // optional: the inputs it promises to handle
 //   };
 //   auto s = quatref::vec::make_static_subject<my_adapter>();
 //
@@ -51,6 +52,9 @@ public:
     virtual std::string name() const = 0;
     virtual std::string version() const = 0;
     virtual convention_spec convention() const = 0;
+    /// The inputs it promises to handle (catalogue.hpp, contract_spec): by
+    /// default any input, as quatref::fast.
+    virtual contract_spec contract() const { return {}; }
     virtual call_result call(const std::string& op, const values& inputs) = 0;
 };
 
@@ -103,6 +107,10 @@ public:
     std::string name() const override { return A::name; }
     std::string version() const override { return A::version(); }
     convention_spec convention() const override { return A::convention(); }
+    contract_spec contract() const override {
+        if constexpr (requires { A::contract(); }) return A::contract();
+        else return {};
+    }
 
     call_result call(const std::string& op, const values& in) override {
         using namespace detail;
