@@ -65,6 +65,8 @@ function(quatref_optional_library what found)
 endfunction()
 
 include(GNUInstallDirs)
+# quatref_library(): every library target below is made by it, alike.
+include(${PROJECT_SOURCE_DIR}/properties/cmake/QuatrefLibrary.cmake)
 add_subdirectory(reference)
 add_subdirectory(impl)
 add_subdirectory(vectors)

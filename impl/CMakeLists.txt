@@ -1,7 +1,7 @@
 # quatref::fast — the double-precision implementation. Independent of
 # reference/ (no include, no shared code), no Boost.
-add_library(quatref_fast STATIC src/fast.cpp src/batch/dispatch.cpp src/batch/portable.cpp)
-add_library(quatref::fast ALIAS quatref_fast)
+quatref_library(fast EXPORT SOURCES src/fast.cpp src/batch/dispatch.cpp src/batch/portable.cpp
+  INCLUDE include INSTALL_INCLUDE)
 # The batch kernels (src/batch/): one translation unit per ISA, chosen at run
 # time; the library itself stays baseline (any x86-64). -ffp-contract=off:
 # fused multiply-adds only where the kernels ask for them (pack.hpp).
@@ -11,14 +11,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(src/batch/avx2.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-ffp-contract=off")
   set_source_files_properties(src/batch/avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-ffp-contract=off")
 endif()
-target_include_directories(quatref_fast PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(quatref_fast PUBLIC cxx_std_20)
-# The warning flags are for this build only, never exported to users.
-target_link_libraries(quatref_fast PRIVATE $<BUILD_INTERFACE:quatref_warnings>)
-set_target_properties(quatref_fast PROPERTIES EXPORT_NAME fast)
-install(TARGETS quatref_fast EXPORT quatrefTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # Benchmarks against Eigen and glm (not tests): impl/bench/.
 find_package(benchmark QUIET)

@@ -2,30 +2,20 @@
 # reference at high precision, on quatref::fast and on any subject.
 find_package(rapidcheck REQUIRED)
 
-add_library(quatref_properties STATIC
-  src/inputs.cpp src/generators.cpp src/subject_ops.cpp src/suite.cpp
-  src/run_subject.cpp src/run_reference_mpfr.cpp src/run_reference_bin.cpp)
-add_library(quatref::properties ALIAS quatref_properties)
-target_include_directories(quatref_properties PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(quatref_properties PUBLIC quatref::vectors quatref::reference rapidcheck PRIVATE $<BUILD_INTERFACE:quatref_warnings>)
-set_target_properties(quatref_properties PROPERTIES EXPORT_NAME properties)
-install(TARGETS quatref_properties EXPORT quatrefTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+quatref_library(properties EXPORT
+  SOURCES src/inputs.cpp src/generators.cpp src/subject_ops.cpp src/suite.cpp
+    src/run_subject.cpp src/run_reference_mpfr.cpp src/run_reference_bin.cpp
+  INCLUDE include INSTALL_INCLUDE LINK PUBLIC quatref::vectors quatref::reference rapidcheck)
 
 # The user kit: QUATREF_CONFORMANCE_TESTS(Adapter) registers GoogleTest tests
 # (quatref/kit/gtest.hpp). The vectors' default directory is compiled into the
 # user's test: the source tree's vectors/ in this build, the installed copy
 # (relative to wherever the package was installed) for users.
 find_package(GTest REQUIRED)
-add_library(quatref_kit STATIC kit/gtest.cpp)
-add_library(quatref::kit ALIAS quatref_kit)
-target_link_libraries(quatref_kit PUBLIC quatref::properties GTest::gtest PRIVATE $<BUILD_INTERFACE:quatref_warnings>)
+quatref_library(kit EXPORT SOURCES kit/gtest.cpp LINK PUBLIC quatref::properties GTest::gtest)
 target_compile_definitions(quatref_kit INTERFACE
   "$<BUILD_INTERFACE:QUATREF_KIT_VECTORS_DIR=\"${PROJECT_SOURCE_DIR}/vectors\">"
   "$<INSTALL_INTERFACE:QUATREF_KIT_VECTORS_DIR=\"$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/quatref/vectors\">")
-set_target_properties(quatref_kit PROPERTIES EXPORT_NAME kit)
-install(TARGETS quatref_kit EXPORT quatrefTargets)
 # quatref_add_conformance_test(), for this tree (tests/) as for users.
 include(cmake/QuatrefConformance.cmake)
 

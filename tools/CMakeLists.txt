@@ -8,11 +8,10 @@ if(NOT QUATREF_BUILD_TOOLS)
   return()
 endif()
 
-add_library(quatref_subjects STATIC subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp
-  subjects/fast.cpp subjects/fast_accurate.cpp subjects/fast_batch.cpp subjects/mutants.cpp)
-add_library(quatref::subjects ALIAS quatref_subjects)
-target_include_directories(quatref_subjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/subjects)
-target_link_libraries(quatref_subjects PUBLIC quatref::vectors PRIVATE quatref::fast quatref_warnings)
+quatref_library(subjects
+  SOURCES subjects/builtin.cpp subjects/reference_double.cpp subjects/naive.cpp
+    subjects/fast.cpp subjects/fast_accurate.cpp subjects/fast_batch.cpp subjects/mutants.cpp
+  INCLUDE subjects LINK PUBLIC quatref::vectors PRIVATE quatref::fast)
 # Eigen and glm as subjects ("eigen", "glm"), only where the libraries are
 # found; QUATREF_SUBJECT_EIGEN / _GLM tell builtin.cpp (and the tests) which.
 find_package(Eigen3 3.4 QUIET NO_MODULE)
@@ -104,9 +103,9 @@ endif()
 quatref_optional_library("tf2's LinearMath and ros/macros.h (the subject tf2)" ${QUATREF_TF2_FOUND})
 
 # The audit of third-party libraries (tools/audit/README.md).
-add_library(quatref_audit STATIC audit/fingerprint.cpp audit/fingerprint_euler.cpp audit/euler_judge.cpp audit/audit.cpp audit/shrink.cpp)
-target_include_directories(quatref_audit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/audit)
-target_link_libraries(quatref_audit PUBLIC quatref::vectors quatref::subjects quatref::properties PRIVATE quatref_warnings)
+quatref_library(audit
+  SOURCES audit/fingerprint.cpp audit/fingerprint_euler.cpp audit/euler_judge.cpp audit/audit.cpp audit/shrink.cpp
+  INCLUDE audit LINK PUBLIC quatref::vectors quatref::subjects quatref::properties)
 
 add_executable(quatref_cli quatref_main.cpp cli_options.cpp cmd_selftest.cpp cmd_gen.cpp cmd_check.cpp cmd_gate.cpp cmd_props.cpp cmd_audit.cpp
   subject_options.cpp)
@@ -135,7 +134,6 @@ quatref_optional_library("Google Benchmark (the benchmarks)" "${benchmark_FOUND}
 
 # The audit report's renderers (tools/audit/render.hpp): Markdown and
 # self-contained HTML with inline SVG plots, from the quatref-audit/1 JSON alone.
-add_library(quatref_audit_render STATIC
-  audit/render_util.cpp audit/render_markdown.cpp audit/render_html.cpp audit/svg_plot.cpp)
-target_include_directories(quatref_audit_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/audit)
-target_link_libraries(quatref_audit_render PUBLIC nlohmann_json::nlohmann_json PRIVATE quatref_warnings)
+quatref_library(audit_render
+  SOURCES audit/render_util.cpp audit/render_markdown.cpp audit/render_html.cpp audit/svg_plot.cpp
+  INCLUDE audit LINK PUBLIC nlohmann_json::nlohmann_json)
