@@ -13,7 +13,8 @@ quatref_library(vectors EXPORT
   # Its headers are included as <quatref/vectors/NAME.hpp>, in the tree and installed.
   INCLUDE include
   LINK PUBLIC quatref::reference nlohmann_json::nlohmann_json
-  # What a user's adapter and the kit need (subject.hpp includes catalogue.hpp).
-  INSTALL_HEADERS quatref/vectors/subject.hpp quatref/vectors/catalogue.hpp quatref/vectors/check.hpp
-    quatref/vectors/baseline.hpp)
+  # What a user's adapter and the kit need (subject.hpp includes catalogue.hpp,
+  # which includes operation_table.hpp).
+  INSTALL_HEADERS quatref/vectors/subject.hpp quatref/vectors/catalogue.hpp quatref/vectors/operation_table.hpp
+    quatref/vectors/check.hpp quatref/vectors/baseline.hpp)
 target_compile_options(quatref_vectors PRIVATE -ffp-contract=off)
