@@ -7,7 +7,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 quatref_library(vectors EXPORT
   SOURCES src/catalogue.cpp src/numbers.cpp src/budgets.cpp
     src/cases.cpp src/cases_support.cpp src/cases_algebra.cpp src/cases_rotation.cpp src/cases_kinematics.cpp
-    src/cases_euler.cpp src/cases_rodrigues.cpp
+    src/cases_euler.cpp src/cases_rodrigues.cpp src/cases_two_vectors.cpp
     src/euler_metric.cpp src/evaluate.cpp src/exact.cpp src/exact_facts.cpp src/generate.cpp src/check.cpp
     src/baseline.cpp src/manifest.cpp src/exec_subject.cpp src/expectations.cpp
   # Its headers are included as <quatref/vectors/NAME.hpp>, in the tree and installed.

@@ -59,6 +59,7 @@ struct reference_adapter {
     static vec3_d to_rotation_vector(const quat_d& q);
     static quat_d slerp(const quat_d& a, const quat_d& b, double t);
     static double angle_between(const quat_d& a, const quat_d& b);
+    static quat_d from_two_vectors(const vec3_d& a, const vec3_d& b);  // CONVENTIONS.md section 15
     QUATREF_PARAMETER_OPERATIONS  // CONVENTIONS.md sections 13-14
 };
 using reference_double_adapter = reference_adapter<double>;
@@ -95,6 +96,7 @@ struct naive_adapter {
     static vec3_d to_rotation_vector(const quat_d& q);
     static quat_d slerp(const quat_d& a, const quat_d& b, double t);
     static double angle_between(const quat_d& a, const quat_d& b);
+    static quat_d from_two_vectors(const vec3_d& a, const vec3_d& b);  // CONVENTIONS.md section 15
     QUATREF_PARAMETER_OPERATIONS
 };
 

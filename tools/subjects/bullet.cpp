@@ -41,6 +41,8 @@
 //   to_matrix, from_matrix  btMatrix3x3(q) (divides by length2), btMatrix3x3::getRotation(q)
 //   slerp                   slerp(a, b, t) (takes the shorter arc; returns a unchanged when
 //                           |a.b|/(|a||b|) >= 1 - SIMD_EPSILON)
+//   from_two_vectors        shortestArcQuatNormalize2(a, b) (normalises, then shortestArcQuat,
+//                           which documents "make sure v0,v1 are normalized")
 //   angle_between           a.angleShortestPath(b) (a.angle(b) is the HALF angle, per its
 //                           documentation, and is not used)
 //   Euler angles, each sequence the one the library's documentation names (the
@@ -156,6 +158,12 @@ struct bullet_adapter {
         return out(q);
     }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(bt::slerp(in(a), in(b), s_in(t))); }
+    // shortestArcQuatNormalize2(v0, v1): Bullet's own normalising entry to
+    // shortestArcQuat ("make sure v0,v1 are normalized", Game Programming Gems 2.10).
+    static quat_d from_two_vectors(const vec3_d& a, const vec3_d& b) {
+        bt::btVector3 v0 = in(a), v1 = in(b);
+        return out(bt::shortestArcQuatNormalize2(v0, v1));
+    }
     static double angle_between(const quat_d& a, const quat_d& b) { return out(in(a).angleShortestPath(in(b))); }
 
     // Euler angles: see the header for which function is which sequence.

@@ -21,6 +21,7 @@
 //   to_matrix, from_matrix  q.toRotationMatrix(), Quaterniond(Matrix3d)
 //   slerp                   a.slerp(t, b)
 //   angle_between           a.angularDistance(b)
+//   from_two_vectors        Quaterniond::FromTwoVectors(a, b) (any lengths, documented)
 //   to_euler_intrinsic_ijk  q.toRotationMatrix().eulerAngles(i, j, k), the 12
 //                           intrinsic sequences (Geometry/EulerAngles.h: "mat ==
 //                           AngleAxis(ea[0], i) * AngleAxis(ea[1], j) * AngleAxis(ea[2], k)",
@@ -93,6 +94,10 @@ struct eigen_adapter {
     static quat_d from_matrix(const mat3_d& m) { return out(Eigen::Quaterniond(in(m))); }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(in(a).slerp(t, in(b))); }
     static double angle_between(const quat_d& a, const quat_d& b) { return in(a).angularDistance(in(b)); }
+    // Quaterniond::FromTwoVectors(a, b) (setFromTwoVectors: "the two input vectors do
+    // not have to be normalized, and do not need to have the same norm"; it
+    // normalises them itself, and near antiparallel takes the axis from an SVD).
+    static quat_d from_two_vectors(const vec3_d& a, const vec3_d& b) { return out(Eigen::Quaterniond::FromTwoVectors(in(a), in(b))); }
 
     static bool supports_to_euler(const std::string& seq) { return parse_euler_axes(seq).intrinsic; }
     static bool supports_from_euler(const std::string& seq) { return parse_euler_axes(seq).intrinsic; }

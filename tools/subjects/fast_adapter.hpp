@@ -57,6 +57,7 @@ struct fast_adapter {
     static quat_d exp(const quat_d& a) { return out(f::exp(in(a))); }
     static quat_d log(const quat_d& a) { return out(f::log(in(a))); }
     static quat_d from_rotation_vector(const vec3_d& r) { return out(f::from_rotation_vector(in(r))); }
+    static quat_d from_two_vectors(const vec3_d& a, const vec3_d& b) { return out(f::from_two_vectors(in(a), in(b))); }
     static vec3_d to_rotation_vector(const quat_d& q) { return out(f::to_rotation_vector(in(q))); }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(f::slerp(in(a), in(b), t)); }
     static double angle_between(const quat_d& a, const quat_d& b) { return f::angle_between(in(a), in(b)); }

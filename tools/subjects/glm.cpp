@@ -20,6 +20,7 @@
 //   to_matrix, from_matrix  glm::mat3_cast, glm::quat_cast
 //   exp, log                glm::exp, glm::log
 //   slerp                   glm::slerp(a, b, t) (the shorter-path one)
+//   from_two_vectors        glm::rotation(normalize(a), normalize(b)) (gtx: unit inputs documented)
 //   to_euler_extrinsic_xyz  glm::eulerAngles(q) = (pitch(q), yaw(q), roll(q)), the
 //                           angles about x, y, z (gtc/quaternion.inl: pitch =
 //                           atan2(2(yz + wx), w^2 - x^2 - y^2 + z^2), yaw =
@@ -36,12 +37,16 @@
 #include "builtin_adapters.hpp"
 #include "library_subject.hpp"
 
+#ifndef GLM_ENABLE_EXPERIMENTAL
+#define GLM_ENABLE_EXPERIMENTAL  // glm::rotation is in gtx
+#endif
 #include <glm/ext/quaternion_common.hpp>
 #include <glm/ext/quaternion_double.hpp>
 #include <glm/ext/quaternion_exponential.hpp>
 #include <glm/ext/quaternion_geometric.hpp>
 #include <glm/ext/quaternion_trigonometric.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
@@ -121,6 +126,12 @@ struct glm_adapter {
     static quat_d exp(const quat_d& a) { return out(glm::exp(in(a))); }
     static quat_d log(const quat_d& a) { return out(glm::log(in(a))); }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(glm::slerp(in(a), in(b), static_cast<S>(t))); }
+    // glm::rotation(orig, dest) (gtx/quaternion.hpp: "orig vector, needs to be
+    // normalized", "dest vector, needs to be normalized"): the documented
+    // contract is met with glm's own glm::normalize, nothing else is corrected.
+    static quat_d from_two_vectors(const vec3_d& a, const vec3_d& b) {
+        return out(glm::rotation(glm::normalize(in(a)), glm::normalize(in(b))));
+    }
 
     static bool supports_to_euler(const std::string& seq) { return seq == "extrinsic_xyz"; }
     static bool supports_from_euler(const std::string& seq) { return seq == "extrinsic_xyz"; }

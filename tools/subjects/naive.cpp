@@ -58,6 +58,8 @@
 //   to_mrp               v / (1 + w) after flipping to w >= 0: assumes |q| = 1.
 //   from_mrp, mrp_shadow |p|^2 unscaled: overflow and underflow; -p/0 at p = 0.
 //   compose_rodrigues, rodrigues_rate, mrp_rate: the formulas, unscaled, unchecked.
+//   from_two_vectors     sqrt(2 (1 + a.b)) of the normalised inputs (Gems 2.10): 1 + a.b
+//                        cancels near antiparallel, 0/0 = NaN at it; |a| unscaled.
 #include "builtin_adapters.hpp"
 
 #include <algorithm>
@@ -171,6 +173,15 @@ quat_d naive_adapter::from_rotation_vector(const vec3_d& r) {
     const double t = len(r);
     const double s = std::sin(t / 2) / t;
     return {std::cos(t / 2), s * r.x, s * r.y, s * r.z};
+}
+
+/// Game Programming Gems 2.10: s = sqrt(2 (1 + a.b)) of the normalised inputs,
+/// [s/2, a x b / s]: 1 + a.b cancels near antiparallel, 0/0 at it.
+quat_d naive_adapter::from_two_vectors(const vec3_d& a_in, const vec3_d& b_in) {
+    const double la = len(a_in), lb = len(b_in);
+    const vec3_d a = {a_in.x / la, a_in.y / la, a_in.z / la}, b = {b_in.x / lb, b_in.y / lb, b_in.z / lb};
+    const double s = std::sqrt(2 * (1 + a.x * b.x + a.y * b.y + a.z * b.z));
+    return {s / 2, (a.y * b.z - a.z * b.y) / s, (a.z * b.x - a.x * b.z) / s, (a.x * b.y - a.y * b.x) / s};
 }
 
 vec3_d naive_adapter::to_rotation_vector(const quat_d& q_in) {

@@ -17,6 +17,7 @@
 #include "builtin_adapters.hpp"
 
 #include <quatref/reference.hpp>
+#include <quatref/reference/two_vectors.hpp>
 
 #include <string>
 
@@ -109,6 +110,9 @@ template <class D> quat_d reference_adapter<D>::from_rotation_vector(const vec3_
 }
 template <class D> vec3_d reference_adapter<D>::to_rotation_vector(const quat_d& q) {
     return out(ref::to_rotation_vector(in<D>(q)));
+}
+template <class D> quat_d reference_adapter<D>::from_two_vectors(const vec3_d& a, const vec3_d& b) {
+    return out(ref::from_two_vectors(in<D>(a), in<D>(b)));
 }
 template <class D> quat_d reference_adapter<D>::slerp(const quat_d& a, const quat_d& b, double t) {
     return out(ref::slerp(in<D>(a), in<D>(b), D(t)));

@@ -29,6 +29,8 @@
 //   slerp                   tf2::slerp(a, b, t) (shorter arc; returns a unchanged when the
 //                           angle is exactly 0)
 //   angle_between           a.angleShortestPath(b) (a.angle(b) is the half angle)
+//   from_two_vectors        tf2::shortestArcQuatNormalize2(a, b) (normalises, then
+//                           shortestArcQuat: "make sure v0,v1 are normalized")
 //   Euler angles (Matrix3x3.h, Quaternion.h; the sequences below are what the code
 //   computes, derived from its formulas, and what the audit's fingerprint probes):
 //   to_euler_extrinsic_xyz  Matrix3x3(q).getRPY(roll, pitch, yaw) ("roll pitch and yaw
@@ -105,6 +107,12 @@ struct tf2_adapter {
     }
     static quat_d slerp(const quat_d& a, const quat_d& b, double t) { return out(tf2::slerp(in(a), in(b), t)); }
     static double angle_between(const quat_d& a, const quat_d& b) { return in(a).angleShortestPath(in(b)); }
+    // tf2::shortestArcQuatNormalize2(v0, v1): tf2's own normalising entry to
+    // shortestArcQuat ("make sure v0,v1 are normalized").
+    static quat_d from_two_vectors(const vec3_d& a, const vec3_d& b) {
+        tf2::Vector3 v0 = in(a), v1 = in(b);
+        return out(tf2::shortestArcQuatNormalize2(v0, v1));
+    }
 
     static bool supports_to_euler(const std::string& s) { return s == "extrinsic_xyz" || s == "intrinsic_zyx"; }
     static bool supports_from_euler(const std::string& s) {

@@ -97,6 +97,22 @@ const std::map<std::string, std::string>& flag_notes() {
     return notes;
 }
 
+const std::map<std::string, std::string>& family_flag_notes(const std::string& family) {
+    // The flags only one family uses, noted in that family's file only (the
+    // other files' notes stay as they were).
+    static const std::map<std::string, std::string> none;
+    static const std::map<std::string, std::string> two_vectors = {
+        {"Parallel", "b is a positive multiple of a, exactly: the identity"},
+        {"Antiparallel", "b is a negative multiple of a, exactly: a half turn about a x e_k, e_k the basis vector of "
+                         "a's smallest component (first of ties; CONVENTIONS.md section 15)"},
+        {"NearlyParallel", "b within 2^-10 rad (down to one ulp) of the direction of a"},
+        {"NearlyAntiparallel", "b within 2^-10 rad (down to one ulp, 1e-8) of the direction of -a: |a||b| + a.b "
+                               "cancels; the budget grows as 2.25 / sin(phi/2)"},
+        {"Orthogonal", "a . b = 0 (exactly, or rounded once from a perpendicular pair): a turn by pi/2 about a x b"},
+    };
+    return family == "two_vectors" ? two_vectors : none;
+}
+
 const std::map<std::string, std::string>& ambiguity_notes() {
     static const std::map<std::string, std::string> notes = {
         {"EitherAxisSignAtPi", "at angle pi, axis n and -n (rotation vector r and -r, MRP p and -p) are the same rotation; "
@@ -166,6 +182,7 @@ constexpr std::pair<std::string_view, family_builder> family_builders[] = {
     {"slerp", slerp_cases},
     {"euler", euler_cases},
     {"rodrigues", rodrigues_cases},
+    {"two_vectors", two_vectors_cases},
 };
 
 /// What every family's cases get once built, read off their inputs: the

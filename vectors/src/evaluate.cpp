@@ -8,6 +8,7 @@
 
 #include <boost/multiprecision/gmp.hpp>
 #include <quatref/reference.hpp>
+#include <quatref/reference/two_vectors.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -167,6 +168,10 @@ std::vector<outputs<T>> compute(const test_case& c, T& scale, const exact_facts&
             return single(fl(r));
         }
         if (op == "from_rotation_vector") return single(fl(from_rotation_vector(v_of<T>(in[0]))));
+        // CONVENTIONS.md section 15: the shortest arc taking a's direction to b's. The
+        // rules (a x b = 0: identity or the half turn) are decided in T's arithmetic,
+        // exactly for double inputs (products exact at >= 106 bits); exact_facts agrees.
+        if (op == "from_two_vectors") return single(fl(from_two_vectors(v_of<T>(in[0]), v_of<T>(in[1]))));
         if (op == "to_rotation_vector") return either_sign(to_rotation_vector(q_of<T>(in[0])));
         if (op == "slerp") {
             const quat<T> a = q_of<T>(in[0]), b = q_of<T>(in[1]);
@@ -325,7 +330,7 @@ T bound_scale(const test_case& c, std::size_t o, const std::vector<T>& x, const 
     if (op == "from_matrix") return std::max(one, mag) * matrix_condition<T>(c);
     if (op.rfind("matrix_to_euler_", 0) == 0)
         return pi<T>() * matrix_condition<T>(c) * (boost::multiprecision::isinf(kappa) ? one : std::max(one, kappa));
-    return mag;  // norm, normalize, from_axis_angle, from_euler, from_rodrigues, to_mrp
+    return mag;  // norm, normalize, from_axis_angle, from_euler, from_rodrigues, to_mrp, from_two_vectors
 }
 
 inline const std::string below_range = "a nonzero result is below the multiprecision exponent range";

@@ -3,6 +3,7 @@
 
 #include <boost/multiprecision/gmp.hpp>
 #include <quatref/reference.hpp>
+#include <quatref/reference/two_vectors.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -334,6 +335,24 @@ exact_facts facts_of(const test_case& c) {
         for (std::size_t k = 0; k < 4; ++k)
             z.push_back(zero_if(component(q, k) == 0 && (still || component(om, k) == 0)));
         f.outputs = {z};
+    } else if (op == "from_two_vectors") {
+        // X / |X|, X = [|a||b| + a.b, a x b] (CONVENTIONS.md section 15): |a||b| + a.b
+        // > 0 unless a x b = 0 and a.b < 0 (Lagrange's identity); a component of
+        // a x b is 0 exactly where it is (rational). a x b = 0: the identity
+        // (a.b > 0) or the half turn [0, a x e_k] (rational, a's components).
+        const vec3<rational> a = v_of(in[0]), b = v_of(in[1]);
+        if (!is_zero(a) && !is_zero(b)) {
+            const vec3<rational> v = cross(a, b);
+            if (!is_zero(v)) {
+                const std::vector<fact> z = zero_where_zero(v);
+                f.outputs = {{fact::none, z[0], z[1], z[2]}};
+            } else if (dot(a, b) > 0) {
+                f.outputs = {{fact::none, fact::zero, fact::zero, fact::zero}};
+            } else {
+                const std::vector<fact> z = zero_where_zero(detail::half_turn_axis(a));
+                f.outputs = {{fact::zero, z[0], z[1], z[2]}};
+            }
+        }
     } else if (op == "from_matrix") {
         f = from_matrix_facts(m_of(in[0]), c.conv.sense == "passive");
     } else if (const std::string seq = euler_sequence_of(op); !seq.empty()) {

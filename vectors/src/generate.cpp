@@ -200,8 +200,10 @@ std::optional<std::string> test_line(const test_case& c, const operation_info& o
 std::string file_head(const std::string& family, const ojson& prov) {
     std::string h = "{\n \"format\": \"quatref-vectors\",\n \"format_version\": " + std::to_string(format_version) + ",\n";
     h += " \"family\": " + ojson(family).dump() + ",\n \"provenance\": " + prov.dump() + ",\n \"notes\": {\n";
-    for (auto it = flag_notes().begin(); it != flag_notes().end(); ++it)
-        h += "  " + ojson(it->first).dump() + ": " + ojson(it->second).dump() + (std::next(it) != flag_notes().end() ? ",\n" : "\n");
+    std::map<std::string, std::string> notes = flag_notes();
+    for (const auto& [flag, note] : family_flag_notes(family)) notes[flag] = note;
+    for (auto it = notes.begin(); it != notes.end(); ++it)
+        h += "  " + ojson(it->first).dump() + ": " + ojson(it->second).dump() + (std::next(it) != notes.end() ? ",\n" : "\n");
     return h + " },\n \"ambiguities\": " + ojson(ambiguity_notes()).dump() + ",\n \"groups\": [\n";
 }
 

@@ -29,4 +29,11 @@ double non_orthogonal_budget(double base, double d, bool single = false);
 /// Returns the budget unchanged for other operations.
 double angle_aware_budget(const operation_info& op, double base, const values& inputs);
 
+/// from_two_vectors (CONVENTIONS.md section 15): base + 2.25 / sin(phi/2), phi the
+/// angle between -a and b, computed from the exact inputs and rounded up to a
+/// multiple of 1/16 (vectors/README.md, "from_two_vectors"); the base where the
+/// inputs are exactly antiparallel (the rule's half turn), zero or not finite.
+/// angle_aware_budget returns it for from_two_vectors.
+double two_vectors_budget(double base, const values& inputs);
+
 }  // namespace quatref::vec

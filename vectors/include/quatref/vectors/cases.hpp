@@ -28,6 +28,10 @@ struct test_case {
 
 /// The flags, each with the note that goes into the vector files.
 const std::map<std::string, std::string>& flag_notes();
+/// Notes of the flags only `family` uses (written in its file only, after
+/// flag_notes(); a key of both takes this note there): Parallel,
+/// Antiparallel, NearlyParallel, NearlyAntiparallel for two_vectors.
+const std::map<std::string, std::string>& family_flag_notes(const std::string& family);
 /// The ambiguities that make a result `acceptable`, with their notes.
 const std::map<std::string, std::string>& ambiguity_notes();
 

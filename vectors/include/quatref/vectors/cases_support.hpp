@@ -93,6 +93,8 @@ void slerp_cases(builder& b, const operation_info& op, long n, bool curated);  /
 void euler_cases(builder& b, const operation_info& op, long n, bool curated);
 // cases_rodrigues.cpp: Rodrigues and modified Rodrigues parameters
 void rodrigues_cases(builder& b, const operation_info& op, long n, bool curated);
+// cases_two_vectors.cpp: from_two_vectors (CONVENTIONS.md section 15)
+void two_vectors_cases(builder& b, const operation_info& op, long n, bool curated);
 
 /// Flags every to_euler case that is exactly at gimbal lock "GimbalLock",
 /// whatever it was built for (a 120-degree turn about (1,1,1) is, for xyz;

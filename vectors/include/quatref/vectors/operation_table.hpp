@@ -69,5 +69,7 @@ struct axis_angle_d { vec3_d axis; double angle; };
     X(to_mrp, "rodrigues", (quat_d), ("q"), ({"p", kind::vec3}), normwise, same, same, 5, "to_mrp", "sec. 5") \
     X(from_mrp, "rodrigues", (vec3_d), ("p"), ({"q", kind::quat}), rotation, same, same, 10, "from_mrp", "sec. 5") \
     X(mrp_shadow, "rodrigues", (vec3_d), ("p"), ({"p", kind::vec3}), ulp, same, same, 4, "mrp_shadow", "sec. 5") \
-    X(mrp_rate, "rodrigues", (vec3_d, vec3_d), ("p", "w"), ({"p_dot", kind::vec3}), normwise, same, same, 19, "mrp_rate", "sec. 5, 24")
+    X(mrp_rate, "rodrigues", (vec3_d, vec3_d), ("p", "w"), ({"p_dot", kind::vec3}), normwise, same, same, 19, "mrp_rate", "sec. 5, 24") \
+    /* CONVENTIONS.md section 15; the budget is per test, 16 + 2.25 / sin(phi/2) (budgets.cpp). */ \
+    X(from_two_vectors, "two_vectors", (vec3_d, vec3_d), ("a", "b"), ({"q", kind::quat}), rotation, same, same, 16, "from_two_vectors", "14, 17, 18")
 // clang-format on
