@@ -68,6 +68,15 @@ def angle_between(a, b):
     return [(Rotation.from_quat(a).inv() * Rotation.from_quat(b)).magnitude()]
 
 
+# Rotation.align_vectors(a, b) returns the rotation C minimising sum |a_i - C b_i|^2
+# (C takes frame b's vectors to a's), so align_vectors([b], [a]) takes a to b.
+# With one pair the minimiser is not unique (scipy warns; any rotation taking the
+# direction of a to that of b is one): scipy's choice is not necessarily the
+# shortest arc.
+def from_two_vectors(a, b):
+    return Rotation.align_vectors([b], [a])[0].as_quat()
+
+
 # Euler angles: scipy's as_euler/from_euler take the sequence as three letters,
 # uppercase for intrinsic and lowercase for extrinsic rotations (its documentation:
 # "{'X', 'Y', 'Z'} for intrinsic rotations, or {'x', 'y', 'z'} for extrinsic"),
@@ -98,6 +107,7 @@ OPERATIONS = {  # name: (function, input kinds 'q' quaternion, 'v' vector, 'm' m
     "from_rotation_vector": (from_rotation_vector, "v"), "to_rotation_vector": (to_rotation_vector, "q"),
     "slerp": (slerp, "qqs"), "angle_between": (angle_between, "qq"),
     "to_mrp": (to_mrp, "q"), "from_mrp": (from_mrp, "v"),
+    "from_two_vectors": (from_two_vectors, "vv"),
 }
 for _sense in ("intrinsic", "extrinsic"):
     for _axes in ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"):

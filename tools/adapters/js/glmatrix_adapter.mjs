@@ -60,6 +60,10 @@ const OPERATIONS = {  // name: [input sizes, function]
   exp: [[4], (a) => arr(quat.exp(quat.create(), Q(a)))],
   log: [[4], (a) => arr(quat.ln(quat.create(), Q(a)))],
   slerp: [[4, 4, 1], (a, b, t) => arr(quat.slerp(quat.create(), Q(a), Q(b), t[0]))],
+  // rotationTo documents "Both vectors are assumed to be unit length": normalised
+  // with gl-matrix's own vec3.normalize, nothing else.
+  from_two_vectors: [[3, 3], (a, b) =>
+    arr(quat.rotationTo(quat.create(), vec3.normalize(vec3.create(), V(a)), vec3.normalize(vec3.create(), V(b))))],
   angle_between: [[4, 4], (a, b) => [quat.getAngle(Q(a), Q(b))]],
 };
 

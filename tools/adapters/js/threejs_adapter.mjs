@@ -39,6 +39,9 @@ const OPERATIONS = {  // name: [input sizes, function]
   }],
   slerp: [[4, 4, 1], (a, b, t) => q4(Q(a).slerp(Q(b), t[0]))],
   angle_between: [[4, 4], (a, b) => [Q(a).angleTo(Q(b))]],
+  // setFromUnitVectors documents "vFrom and vTo are assumed to be normalized": the
+  // inputs are normalised with three's own Vector3.normalize(), nothing else.
+  from_two_vectors: [[3, 3], (a, b) => q4(new THREE.Quaternion().setFromUnitVectors(V(a).normalize(), V(b).normalize()))],
 };
 
 // Euler angles: THREE.Euler(x, y, z, order) holds the angle about each axis and
