@@ -408,6 +408,8 @@ ROUTES = {
     'rotate': _RAT + ' (q [0,v] q* / |q|^2)', 'to_matrix': _RAT + ' (columns q e_c q* / |q|^2)',
     'error_quaternion': _RAT, 'derivative': _RAT,
     'from_axis_angle': 'mpmath cos/sin; zeros exact',
+    'from_two_vectors': 'mpmath sqrt((s + d) / 2s), c / sqrt(2 s (s + d)) (Lagrange for d < 0); '
+                        'parallel, antiparallel and zeros exact',
     'to_axis_angle': 'axis exact surds; angle mpmath 4 atan(|v| / (|q| + |w|))',
     'from_matrix': 'nearest rotation exact (orthogonal, cI, cross, symmetric) or mpmath SVD; '
                    'quaternion from the rank-one 4 q q^T',
@@ -514,6 +516,33 @@ def _dispatch(op, conv, x):
     if op == 'derivative':
         q, w = x['q'], x['w']
         return 'valid', {'q_dot': scal(HALF, hmul(q, (Q0,) + w))}, rsqrt(n2(q) * n2(w) / 4)
+    if op == 'from_two_vectors':
+        # CONVENTIONS.md s. 15, by another route than the reference's: with s = |a||b|,
+        # d = a.b and c = a x b, |X|^2 = 2 s (s + d) for X = [s + d, c], so q0 =
+        # sqrt((s + d) / (2 s)) and q_i = c_i / sqrt(2 s (s + d)); for d < 0, s + d =
+        # |c|^2 / (s - d) (Lagrange, exact rationals). c = 0 decides parallel and
+        # antiparallel exactly; a zero component of c is an exact zero.
+        a, b = x['a'], x['b']
+        if not any(a) or not any(b):
+            raise Invalid('zero_axis')
+        c = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+        d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+        if not any(c):
+            if d > 0:
+                return 'valid', {'q': [Q1, Q0, Q0, Q0]}
+            # the half turn about a x e_k, e_k the basis vector of a's smallest |component|
+            # (first of ties), its first non-zero component positive
+            k = min(range(3), key=lambda i: (abs(a[i]), i))
+            e = [Q0, Q0, Q0]
+            e[k] = Q1
+            n = (a[1] * e[2] - a[2] * e[1], a[2] * e[0] - a[0] * e[2], a[0] * e[1] - a[1] * e[0])
+            first = next(v for v in n if v != 0)
+            return 'valid', {'q': [Q0] + [v * sgn(first) for v in _unit(n)]}
+        c2 = n2(c)
+        s = mpmath.sqrt(mf(n2(a) * n2(b)))
+        spd = mf(c2) / (s - mf(d)) if d < 0 else s + mf(d)
+        den = mpmath.sqrt(2 * s * spd)
+        return 'valid', {'q': [mpmath.sqrt(spd / (2 * s))] + [mf(v) / den if v else Q0 for v in c]}
     if op == 'from_axis_angle':
         n, th = x['axis'], x['angle'][0]
         if not any(n):

@@ -52,7 +52,7 @@ EXACT_RE = re.compile(r'^-?[1-9]\.\d{43}e[+-]\d+$')
 PI60 = mpq(*Decimal('3.14159265358979323846264338327950288419716939937510582097494459')
            .as_integer_ratio())
 REASONS = {'non_finite': ('nan or infinite',), 'zero_quaternion': ('zero quaternion',),
-           'zero_axis': ('zero axis',), 'reflection': ('det < 0', 'reflection'),
+           'zero_axis': ('zero axis', 'is the zero vector'), 'reflection': ('det < 0', 'reflection'),
            'singular_matrix': ('det = 0', 'singular'),
            'parameter_singularity': ('has no rodrigues', 'turns by pi', 'no shadow')}
 
