@@ -7,6 +7,8 @@ checked against it (issue 18):
   the header (one X(...) row per operation), and
 - vectors/README.md's operations table names every operation, and its budget
   table has a row (anchor) per budget anchor with the table's budget value;
+- vectors/schema.json's enum of operation names is the table's (the Euler
+  names are a pattern there);
 - tools/PROTOCOL.md refers to the operations by the README's table (checked:
   the link is there);
 - every operation a protocol adapter of tools/adapters/ (Python dicts,
@@ -49,6 +51,27 @@ for name, o in list(ops.items()) + [(k, {"anchor": k, "budget": v}) for k, v in 
 for a in budget_rows:
     if a not in {o["anchor"] for o in ops.values()} | set(euler):
         problems.append(f"vectors/README.md, Budgets: anchor {a} names no operation of the table")
+
+# The JSON Schema of a vector file names the operations too.
+import json
+schema = json.load(open(os.path.join(root, "vectors/schema.json")))
+def enums(node):
+    if isinstance(node, dict):
+        if "enum" in node and "add" in node["enum"]:
+            yield set(node["enum"])
+        for v in node.values():
+            yield from enums(v)
+    elif isinstance(node, list):
+        for v in node:
+            yield from enums(v)
+found = list(enums(schema))
+if not found:
+    problems.append("vectors/schema.json: no enum of operation names found")
+for e in found:
+    for name in sorted(set(ops) - e):
+        problems.append(f"vectors/schema.json: the operation enum lacks '{name}'")
+    for name in sorted(e - set(ops)):
+        problems.append(f"vectors/schema.json: the operation enum names '{name}', which is no row of the table")
 
 protocol = open(os.path.join(root, "tools/PROTOCOL.md")).read()
 if "vectors/README.md" not in protocol:
