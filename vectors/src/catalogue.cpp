@@ -179,6 +179,7 @@ contract_spec parse_contract(const std::string& spec) {
 }
 
 bool in_contract(const contract_spec& c, const operation_info& op, const values& in, bool single, std::string* why) {
+    if (c.any_input()) return true;  // every test of every check without a contract: nothing to look at
     auto out = [&](const char* w) {
         if (why) *why = w;
         return false;
